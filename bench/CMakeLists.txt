@@ -7,7 +7,7 @@ endif()
 add_executable(serene_bench ${bench_sources})
 # nanoflann 1.4.3's dynamic index leaves a bounding box it never reads uninitialised.
 target_compile_options(serene_bench PRIVATE -Wno-maybe-uninitialized)
-target_link_libraries(serene_bench PRIVATE serene_task_curling serene_task_hardmaze serene_task_redarm serene_algorithms nanoflann::nanoflann benchmark::benchmark_main)
+target_link_libraries(serene_bench PRIVATE serene_task_curling serene_task_hardmaze serene_task_redarm serene_experiment serene_algorithms nanoflann::nanoflann benchmark::benchmark_main)
 if(mujoco_FOUND)
   target_link_libraries(serene_bench PRIVATE serene_task_antmaze)
 endif()

@@ -1,8 +1,11 @@
 # The command line, run folder and output files shared by every task binary.
 add_library(serene_experiment STATIC
   atomic_file.cpp
+  checkpoint_file.cpp
   csv.cpp
+  evaluation_journal.cpp
   genome_file.cpp
+  journal_evaluator.cpp
   output_dir.cpp
   progress.cpp
   run_files.cpp

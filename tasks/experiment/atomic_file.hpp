@@ -9,4 +9,8 @@ namespace serene {
 // Throws std::runtime_error naming the path if it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
 
+// Removes the temporaries ("<name>.tmp-<pid>") that writers killed before
+// their rename left in `dir`.
+void remove_abandoned_temporaries(const std::string& dir);
+
 }  // namespace serene

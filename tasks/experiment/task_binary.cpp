@@ -1,16 +1,20 @@
 #include "tasks/experiment/task_binary.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "algorithms/bd_grid.hpp"
 #include "algorithms/registry.hpp"
 #include "algorithms/stagnation.hpp"
 #include "engine/parallel.hpp"
 #include "tasks/experiment/atomic_file.hpp"
+#include "tasks/experiment/checkpoint_file.hpp"
 #include "tasks/experiment/genome_file.hpp"
+#include "tasks/experiment/journal_evaluator.hpp"
 #include "tasks/experiment/output_dir.hpp"
 #include "tasks/experiment/progress.hpp"
 #include "tasks/experiment/run_files.hpp"
@@ -36,6 +40,8 @@ struct CommonFlags {
   std::string eval;
   int episode_steps = 0;
   long metrics_every = 1000;
+  long checkpoint_every = 0;  // 0: no checkpoints
+  std::string resume;         // the run folder to continue
   AlgorithmSettings algo = settings_with_seed(1);
   std::string novelty_exclusion = "identity";  // resolved into algo.serene
 };
@@ -88,6 +94,7 @@ json config_json(const CommonFlags& flags, const TaskBinding& task, const BatchE
             {"bd_upper", problem.bd_upper},
             {"reward_areas", problem.reward_areas}}},
           {"task_settings", task.describe()}};
+  if (flags.checkpoint_every > 0) config["checkpoint_every"] = flags.checkpoint_every;
   if (flags.algorithm == "serene") {
     const SereneSettings& serene = flags.algo.serene;
     config["algorithm_settings"]["serene"] = {
@@ -152,27 +159,108 @@ int replay(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator& ev
   return 0;
 }
 
-int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator& evaluator) {
+// What a result depends on: config.json without the thread count.
+json result_settings(json config) {
+  config.erase("threads");
+  return config;
+}
+
+// "budget (checkpoint: 1000, now: 2000); ..." for every leaf setting that differs.
+std::string settings_differences(const json& stored, const json& now) {
+  const json stored_leaves = stored.flatten(), now_leaves = now.flatten();
+  std::string differences;
+  const auto add = [&](const std::string& pointer, const json& from, const json& to) {
+    differences += (differences.empty() ? "" : "; ") + pointer.substr(1) + " (checkpoint: " +
+                   (from.is_null() ? "unset" : from.dump()) + ", now: " + (to.is_null() ? "unset" : to.dump()) + ")";
+  };
+  for (const auto& [pointer, value] : stored_leaves.items())
+    if (!now_leaves.contains(pointer) || now_leaves[pointer] != value)
+      add(pointer, value, now_leaves.contains(pointer) ? now_leaves[pointer] : json());
+  for (const auto& [pointer, value] : now_leaves.items())
+    if (!stored_leaves.contains(pointer)) add(pointer, json(), value);
+  return differences;
+}
+
+// Refuses to resume a run whose settings (flags given now, or this build's
+// defaults) differ from those the checkpoint was written with.
+void check_same_settings(const Checkpoint& checkpoint, const json& config, const std::string& dir) {
+  json stored;
+  try {
+    stored = json::parse(checkpoint.settings);
+  } catch (const json::exception&) {
+    throw UsageError(dir + "/" + kCheckpointFileName + " is corrupt (its settings are not JSON)");
+  }
+  const std::string differences = settings_differences(stored, result_settings(config));
+  if (!differences.empty()) throw UsageError("--resume " + dir + ": settings differ from the checkpoint's: " + differences);
+}
+
+int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator& simulator,
+               const std::vector<std::string>& arguments, std::optional<Checkpoint> resumed) {
+  const std::string program = "serene_" + task.name;
   std::unique_ptr<Algorithm> algorithm;
   try {
-    algorithm = make_algorithm(flags.algorithm, flags.algo, evaluator.problem().genome_size);
+    algorithm = make_algorithm(flags.algorithm, flags.algo, simulator.problem().genome_size);
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--algo: ") + error.what());
   }
-  prepare_output_dir(flags.out, flags.overwrite);
+  const json config = config_json(flags, task, simulator);
   const fs::path dir(flags.out);
-  write_file_atomically((dir / "config.json").string(), config_json(flags, task, evaluator).dump(2) + "\n");
+  if (resumed) {
+    check_same_settings(*resumed, config, flags.out);
+    if (fs::exists(dir / "summary.json")) {
+      std::cout << program << ": " << flags.out << " holds a finished run (summary.json); nothing to resume\n";
+      return 0;
+    }
+    prepare_output_dir(flags.out, /*overwrite=*/true);  // proves it writable, removes nothing
+    remove_abandoned_temporaries(flags.out);
+  } else {
+    prepare_output_dir(flags.out, flags.overwrite);
+    // What an earlier run left must not make this one look finished or resumable.
+    std::error_code ignored;
+    fs::remove(dir / "summary.json", ignored);
+    fs::remove(dir / kCheckpointFileName, ignored);
+    write_file_atomically((dir / "config.json").string(), config.dump(2) + "\n");
+  }
 
-  const int areas = evaluator.problem().reward_areas;
-  EvaluationBudget budget(evaluator, flags.budget, flags.metrics_every);
+  // The journal is the checkpoint's payload: a resumed run starts with the
+  // stored one and replays it, a fresh run starts empty.
+  const bool checkpointing = flags.checkpoint_every > 0;
+  Checkpoint checkpoint = resumed ? std::move(*resumed)
+                                  : Checkpoint{task.name, flags.algorithm, result_settings(config).dump(), arguments,
+                                               0.0, EvaluationJournal{}};
+  JournalEvaluator journaled(simulator, checkpoint.journal, checkpoint.simulated_seconds);
+  long checkpointed = checkpoint.journal.evaluations();
+  const std::string checkpoint_path = (dir / kCheckpointFileName).string();
+  const auto save_checkpoint_if_due = [&](long used) {
+    if (!checkpointing || used / flags.checkpoint_every == checkpointed / flags.checkpoint_every) return false;
+    checkpoint.simulated_seconds = journaled.simulated_seconds();
+    write_checkpoint(checkpoint_path, checkpoint);
+    checkpointed = used;
+    return true;
+  };
+
+  const int areas = simulator.problem().reward_areas;
+  EvaluationBudget budget(checkpointing ? journaled : simulator, flags.budget, flags.metrics_every);
   MetricsWriter metrics_writer((dir / "metrics.csv").string(), areas);
-  ProgressLine progress("serene_" + task.name + " " + flags.algorithm);
+  ProgressLine progress(program + " " + flags.algorithm);
+  const auto start = std::chrono::steady_clock::now();
+  double replay_seconds = -1.0;
   budget.on_progress = [&](long used, long total) {
     progress.update(used, total);
-    metrics_writer.maybe_write(budget);
+    if (journaled.replaying()) return;  // what the journal replays is on disk already
+    if (replay_seconds < 0)
+      replay_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (save_checkpoint_if_due(used))
+      metrics_writer.write(budget);
+    else
+      metrics_writer.maybe_write(budget);
   };
-  const auto start = std::chrono::steady_clock::now();
-  algorithm->run(budget);
+  try {
+    algorithm->run(budget);
+    if (journaled.replaying()) throw JournalMismatch("checkpoint does not match this run/build: the run ended early");
+  } catch (const JournalMismatch& error) {
+    throw UsageError("--resume " + flags.out + ": " + error.what());
+  }
   budget.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish();
@@ -205,15 +293,61 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
   summary["algorithm"] = flags.algorithm;
   summary["seed"] = flags.algo.seed;
   summary["archives"] = archives;
+  // Timing of this process; of a resumed run, the simulator time also counts
+  // the journaled evaluations when they were first simulated, and the rate
+  // counts only the evaluations simulated here.
+  const long simulated_here = final_row.evaluations - journaled.replayed_evaluations();
   summary["wall_seconds"] = wall;
-  summary["evaluation_seconds"] = budget.evaluation_seconds();
-  summary["evaluations_per_second"] = wall > 0 ? final_row.evaluations / wall : 0.0;
+  summary["evaluation_seconds"] = checkpointing ? journaled.simulated_seconds() : budget.evaluation_seconds();
+  summary["evaluations_per_second"] = wall > 0 ? simulated_here / wall : 0.0;
   write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");
 
-  std::cout << "serene_" << task.name << ": " << flags.algorithm << " ran " << final_row.evaluations
-            << " evaluations in " << wall << " s (" << static_cast<long>(summary["evaluations_per_second"].get<double>())
+  std::cout << program << ": " << flags.algorithm << " ran " << final_row.evaluations << " evaluations in " << wall
+            << " s (" << static_cast<long>(summary["evaluations_per_second"].get<double>())
             << " evals/s); coverage " << final_row.coverage << "; results in " << flags.out << '\n';
+  if (journaled.replayed_evaluations() > 0)
+    std::cout << program << ": resumed after " << journaled.replayed_evaluations()
+              << " journaled evaluations, replayed in " << replay_seconds << " s\n";
   return 0;
+}
+
+// --resume DIR: reads DIR's checkpoint and parses the run's stored arguments
+// again, followed by those given now, which win; so --threads may change and
+// any other flag given must agree with the run's (experiment() compares the
+// settings). Refuses, before touching anything, whatever cannot continue it.
+Checkpoint prepare_resume(CLI::App& app, CommonFlags& flags, const TaskBinding& task,
+                          const std::vector<std::string>& given) {
+  const std::string dir = flags.resume;
+  if (app.count("--overwrite")) throw UsageError("--resume continues the run in " + dir + "; it cannot take --overwrite");
+  if (app.count("--eval")) throw UsageError("--resume continues a run; it cannot take --eval");
+  std::error_code error;
+  if (app.count("--out") && !fs::equivalent(flags.out, dir, error))
+    throw UsageError("--resume continues the run in " + dir + "; --out " + flags.out + " names another folder");
+  const std::string path = (fs::path(dir) / kCheckpointFileName).string();
+  if (!fs::exists(path, error)) throw UsageError(dir + " holds no checkpoint (no " + path + ")");
+  Checkpoint checkpoint;
+  try {
+    checkpoint = read_checkpoint(path);
+  } catch (const CheckpointError& bad) {
+    throw UsageError(bad.what());
+  }
+  if (checkpoint.task != task.name)
+    throw UsageError(dir + " holds a checkpoint of task " + checkpoint.task + "; this is serene_" + task.name);
+  if (app.count("--algo") && flags.algorithm != checkpoint.algorithm)
+    throw UsageError(dir + " holds a checkpoint of algorithm " + checkpoint.algorithm + "; --algo " +
+                     flags.algorithm + " was given");
+
+  std::vector<std::string> arguments = checkpoint.arguments;
+  arguments.insert(arguments.end(), given.begin(), given.end());
+  std::reverse(arguments.begin(), arguments.end());  // CLI11 takes them last first
+  for (CLI::Option* option : app.get_options()) option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  try {
+    app.parse(arguments);
+  } catch (const CLI::ParseError& bad) {
+    throw UsageError(path + ": its arguments do not parse in this build: " + bad.what());
+  }
+  flags.out = dir;
+  return checkpoint;
 }
 
 }  // namespace
@@ -235,13 +369,19 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
   app.add_option("--seed", flags.algo.seed, "Seed of every random draw; one seed fixes a run")->capture_default_str();
   app.add_option("--threads", flags.threads, "Threads that evaluate a batch (default: all cores)")->capture_default_str();
   app.add_option("--out", flags.out,
-                 "Run folder (experiment) or results CSV (with --eval)")->required();
+                 "Run folder (experiment) or results CSV (with --eval); required but with --resume");
   app.add_flag("--overwrite", flags.overwrite, "Replace the results already in --out");
   app.add_option("--eval", flags.eval,
                  "Replay mode: evaluate the genomes of this CSV (one per row, genes only, optional header)");
   app.add_option("--episode-steps", flags.episode_steps, "Steps of an episode")->capture_default_str();
   app.add_option("--metrics-every", flags.metrics_every, "A metrics.csv row every this many evaluations")
       ->capture_default_str();
+  app.add_option("--checkpoint-every", flags.checkpoint_every,
+                 "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--resume", flags.resume,
+                 "Continue the run in this folder from its checkpoint, with its own arguments "
+                 "(--threads may change; other flags given must agree)");
   app.add_option("--pop-size", flags.algo.population, "Population size M (RND: genomes per generation)")
       ->capture_default_str();
   app.add_option("--offspring-per-parent", flags.algo.offspring_per_parent, "Offspring per parent m")
@@ -283,6 +423,7 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
 
   try {
     app.parse(argc, argv);
+    if (flags.out.empty() && flags.resume.empty()) throw CLI::RequiredError("--out");
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();
     return 0;
@@ -291,9 +432,12 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
     return 2;
   }
 
-  flags.algo.serene.novelty_exclusion =
-      flags.novelty_exclusion == "nearest" ? NoveltyExclusion::nearest : NoveltyExclusion::identity;
   try {
+    const std::vector<std::string> arguments(argv + 1, argv + argc);
+    std::optional<Checkpoint> resumed;
+    if (!flags.resume.empty()) resumed = prepare_resume(app, flags, task, arguments);
+    flags.algo.serene.novelty_exclusion =
+        flags.novelty_exclusion == "nearest" ? NoveltyExclusion::nearest : NoveltyExclusion::identity;
     check_flags(flags);
     std::unique_ptr<BatchEvaluator> evaluator;
     try {
@@ -301,7 +445,8 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
     } catch (const std::invalid_argument& error) {
       throw UsageError(error.what());
     }
-    return flags.eval.empty() ? experiment(flags, task, *evaluator) : replay(flags, task, *evaluator);
+    return flags.eval.empty() ? experiment(flags, task, *evaluator, arguments, std::move(resumed))
+                              : replay(flags, task, *evaluator);
   } catch (const UsageError& error) {
     std::cerr << program << ": error: " << error.what() << '\n';
     return 2;

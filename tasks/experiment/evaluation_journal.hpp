@@ -1,0 +1,49 @@
+#pragma once
+// The outcomes of every batch a run has evaluated, in order, each with a hash
+// of its genomes. Every algorithm is a deterministic function of its seed,
+// its settings and these outcomes, so the journal is the run's whole state: a
+// resumed run replays it through a freshly built algorithm.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "engine/evaluation.hpp"
+#include "engine/genome_matrix.hpp"
+
+namespace serene {
+
+// 64-bit hash of a batch's genes (their bit patterns, so -0.0 != 0.0).
+std::uint64_t hash_genomes(const GenomeMatrix& genomes);
+
+class EvaluationJournal {
+ public:
+  struct Batch {
+    std::size_t size = 0;
+    std::uint64_t genome_hash = 0;
+  };
+
+  // Records a batch: its size and genome hash, and bd, reward and area of each
+  // genome (the final state is not needed by any algorithm).
+  void append(std::uint64_t genome_hash, const Evaluations& outcomes);
+  std::size_t batches() const { return batches_.size(); }
+  const Batch& batch(std::size_t b) const { return batches_[b]; }
+  long evaluations() const { return static_cast<long>(reward_.size()); }
+  // The outcomes of batch b, into out (without final-state columns).
+  void copy_outcomes(std::size_t b, Evaluations& out) const;
+
+  // Flat per-evaluation outcomes, for the checkpoint file.
+  const std::vector<double>& bd() const { return bd_; }
+  const std::vector<double>& reward() const { return reward_; }
+  const std::vector<int>& area() const { return area_; }
+
+  bool operator==(const EvaluationJournal& other) const;
+
+ private:
+  std::vector<Batch> batches_;
+  std::vector<std::size_t> first_;  // index of each batch's first evaluation
+  std::vector<double> bd_;          // 2 per evaluation
+  std::vector<double> reward_;
+  std::vector<int> area_;
+};
+
+}  // namespace serene

@@ -1,0 +1,297 @@
+// --checkpoint-every and --resume through the task binaries: a run stopped
+// after a checkpoint (or killed with SIGKILL between two) and resumed ends
+// byte for byte like an uninterrupted run, for every algorithm; a checkpoint
+// that cannot continue this run is refused without touching its folder.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "support/task_binary_test.hpp"
+#include "tasks/experiment/checkpoint_file.hpp"
+
+extern char** environ;
+
+namespace serene {
+namespace {
+
+namespace fs = std::filesystem;
+using serene::testing::Result;
+using serene::testing::slurp;
+
+// Every file of a folder with its bytes.
+std::map<std::string, std::string> folder_contents(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir)) files[entry.path().filename().string()] = slurp(entry.path());
+  return files;
+}
+
+// The outputs of a run that must not depend on interruptions: every CSV, and
+// summary.json without its timing.
+std::map<std::string, std::string> results_of(const fs::path& dir) {
+  std::map<std::string, std::string> results;
+  for (const auto& [name, bytes] : folder_contents(dir)) {
+    if (fs::path(name).extension() == ".csv") results[name] = bytes;
+    if (name != "summary.json") continue;
+    nlohmann::json summary = nlohmann::json::parse(bytes);
+    for (const char* timing : {"wall_seconds", "evaluation_seconds", "evaluations_per_second"}) {
+      EXPECT_TRUE(summary.contains(timing)) << timing;
+      summary.erase(timing);
+    }
+    results[name] = summary.dump(2);
+  }
+  return results;
+}
+
+// What a run killed right after its last checkpoint leaves behind.
+void keep_only_the_checkpoint(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename() != "config.json" && entry.path().filename() != kCheckpointFileName)
+      fs::remove(entry.path());
+}
+
+long checkpointed_evaluations(const fs::path& dir) {
+  return read_checkpoint((dir / kCheckpointFileName).string()).journal.evaluations();
+}
+
+void expect_same_results(const std::map<std::string, std::string>& actual,
+                         const std::map<std::string, std::string>& expected) {
+  EXPECT_EQ(actual.size(), expected.size());
+  for (const auto& [name, bytes] : expected) EXPECT_TRUE(actual.count(name) && actual.at(name) == bytes) << name;
+}
+
+class RedarmCheckpoints : public serene::testing::TaskBinaryTest {
+ protected:
+  RedarmCheckpoints() : TaskBinaryTest(SERENE_REDARM_BINARY, "serene_redarm") {}
+
+  // Runs `arguments` with checkpoints to the end, cuts the folder back to its
+  // last checkpoint, resumes it on 1 thread and compares with the end.
+  // Returns the evaluations of that checkpoint. (That checkpointing does not
+  // change a run is checked against runs without it below.)
+  long check_resume_matches(const std::string& arguments, long every) {
+    const fs::path resumed = dir_ / "resumed";
+    const Result checkpointed =
+        run(arguments + " --threads 2 --checkpoint-every " + std::to_string(every) + " --out " + resumed.string());
+    EXPECT_EQ(checkpointed.exit_code, 0) << checkpointed.err;
+    const auto expected = results_of(resumed);
+    keep_only_the_checkpoint(resumed);
+    const long at = checkpointed_evaluations(resumed);
+    const Result continued = run("--resume " + resumed.string() + " --threads 1");
+    EXPECT_EQ(continued.exit_code, 0) << continued.err;
+    EXPECT_NE(continued.out.find("resumed after " + std::to_string(at) + " journaled evaluations"), std::string::npos)
+        << continued.out;
+    expect_same_results(results_of(resumed), expected);
+    return at;
+  }
+
+  // A finished checkpointed run cut back to its checkpoint: a resumable folder.
+  fs::path interrupted_run(const std::string& name, const std::string& arguments) {
+    const fs::path out = dir_ / name;
+    const Result result = run(arguments + " --out " + out.string());
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    keep_only_the_checkpoint(out);
+    return out;
+  }
+
+  // A refused --resume: exit 2, one error line naming `what`, the folder untouched.
+  void expect_refusal(const std::string& arguments, const fs::path& folder, const std::string& what) {
+    SCOPED_TRACE(arguments);
+    const auto before = folder_contents(folder);
+    const Result result = run(arguments);
+    EXPECT_EQ(result.exit_code, 2);
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_EQ(result.err.rfind("serene_redarm: error: ", 0), 0u) << result.err;
+    EXPECT_NE(result.err.find(what), std::string::npos) << result.err;
+    EXPECT_EQ(folder_contents(folder), before);
+  }
+};
+
+TEST_F(RedarmCheckpoints, SereneResumedMidEmitterPhaseEqualsTheUninterruptedRun) {
+  const std::string arguments = "--algo serene --budget 3500 --seed 1 --metrics-every 100";
+  const long at = check_resume_matches(arguments, 1350);
+  EXPECT_LT(at, 3500);
+  // The checkpoint fell while emitters ran: the emitter-phase count grows
+  // across the metrics rows around it.
+  std::vector<std::vector<long>> rows;
+  std::istringstream lines(slurp(dir_ / "resumed" / "metrics.csv"));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<long> row;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stol(field.substr(0, field.find('.'))));
+    rows.push_back(row);
+  }
+  const std::size_t before = at / 100 - 1;  // the row at floor(at / 100) * 100
+  ASSERT_LT(before + 1, rows.size());
+  EXPECT_LT(rows[before].back(), rows[before + 1].back()) << "no emitter step around evaluation " << at;
+  EXPECT_GT(rows[before].back(), 0) << "the exploitation phase had not started";
+}
+
+TEST_F(RedarmCheckpoints, EveryOtherAlgorithmResumedEqualsTheUninterruptedRun) {
+  // Budgets and intervals that leave real work after the last checkpoint:
+  // NS-like algorithms at 1300 of 1500, ME at 1200, CMA-ME after 2 of its 555-sample generations.
+  const std::map<std::string, std::pair<std::string, long>> cases = {
+      {"ns", {"--budget 1500", 600}},   {"nsga2", {"--budget 1500", 600}}, {"rnd", {"--budget 1500", 600}},
+      {"me", {"--budget 1500", 600}},   {"cmame", {"--budget 1900", 1000}}};
+  for (const auto& [algo, setup] : cases) {
+    SCOPED_TRACE(algo);
+    const long at = check_resume_matches("--algo " + algo + " --seed 4 --episode-steps 50 " + setup.first, setup.second);
+    EXPECT_GT(at, 0);
+    EXPECT_LT(at, std::stol(setup.first.substr(9)));
+    fs::remove_all(dir_ / "resumed");
+  }
+}
+
+// The checkpoint the run wrote when it first passed `evaluations`: its
+// journal up to there (the other fields do not change over a run).
+void roll_back_checkpoint(const fs::path& dir, long evaluations) {
+  const std::string path = (dir / kCheckpointFileName).string();
+  Checkpoint later = read_checkpoint(path);
+  Checkpoint earlier = later;
+  earlier.journal = EvaluationJournal{};
+  Evaluations batch;
+  for (std::size_t b = 0; b < later.journal.batches() && earlier.journal.evaluations() < evaluations; ++b) {
+    later.journal.copy_outcomes(b, batch);
+    earlier.journal.append(later.journal.batch(b).genome_hash, batch);
+  }
+  write_checkpoint(path, earlier);
+}
+
+TEST_F(RedarmCheckpoints, AResumedRunCheckpointsAgainAndThreadsMayChangeEachTime) {
+  // Stopped after its first checkpoint, resumed on 1 thread, stopped after
+  // the last checkpoint, which the resumed process wrote, resumed on 2.
+  const std::string arguments = "--algo ns --budget 2500 --seed 6 --episode-steps 50";
+  const fs::path whole = dir_ / "whole", run_dir = dir_ / "run";
+  ASSERT_EQ(run(arguments + " --threads 1 --out " + whole.string()).exit_code, 0);
+  ASSERT_EQ(run(arguments + " --threads 2 --checkpoint-every 700 --out " + run_dir.string()).exit_code, 0);
+  keep_only_the_checkpoint(run_dir);
+  roll_back_checkpoint(run_dir, 700);
+  ASSERT_EQ(checkpointed_evaluations(run_dir), 700);
+  std::ofstream(run_dir / "checkpoint.bin.tmp-99999") << "what a writer killed before its rename leaves";
+  ASSERT_EQ(run("--resume " + run_dir.string() + " --threads 1").exit_code, 0);
+  expect_same_results(results_of(run_dir), results_of(whole));
+  EXPECT_FALSE(fs::exists(run_dir / "checkpoint.bin.tmp-99999"));
+  keep_only_the_checkpoint(run_dir);
+  EXPECT_EQ(checkpointed_evaluations(run_dir), 2100);  // NS batches end at 100, 300, ..., 2100, 2300, 2500
+  ASSERT_EQ(run("--resume " + run_dir.string() + " --threads 2").exit_code, 0);
+  expect_same_results(results_of(run_dir), results_of(whole));
+}
+
+TEST_F(RedarmCheckpoints, ResumingAFinishedRunIsANoOp) {
+  const fs::path out = dir_ / "done";
+  ASSERT_EQ(run("--algo ns --budget 500 --checkpoint-every 200 --out " + out.string()).exit_code, 0);
+  const auto before = folder_contents(out);
+  const Result result = run("--resume " + out.string());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("holds a finished run (summary.json); nothing to resume"), std::string::npos) << result.out;
+  EXPECT_EQ(folder_contents(out), before);
+}
+
+TEST_F(RedarmCheckpoints, ARestartWithOverwriteForgetsTheEarlierCheckpoint) {
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(run("--algo ns --budget 500 --checkpoint-every 200 --out " + out.string()).exit_code, 0);
+  expect_error("--algo ns --budget 300 --out " + out.string(), "not empty");
+  ASSERT_EQ(run("--algo ns --budget 150 --checkpoint-every 200 --overwrite --out " + out.string()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(out / kCheckpointFileName));  // 150 < 200: this run saved none, the old one is gone
+}
+
+TEST_F(RedarmCheckpoints, RefusesWhatCannotContinueTheRun) {
+  const fs::path ns = interrupted_run("ns", "--algo ns --budget 1500 --checkpoint-every 600");
+  const std::string resume = "--resume " + ns.string();
+  expect_refusal(resume + " --algo rnd", ns, "holds a checkpoint of algorithm ns; --algo rnd was given");
+  expect_refusal(resume + " --budget 2000", ns, "settings differ from the checkpoint's: budget (checkpoint: 1500, now: 2000)");
+  expect_refusal(resume + " --sigma 0.5", ns, "algorithm_settings/sigma (checkpoint: 0.05, now: 0.5)");
+  expect_refusal(resume + " --overwrite", ns, "cannot take --overwrite");
+  expect_refusal(resume + " --out " + (dir_ / "elsewhere").string(), ns, "names another folder");
+  expect_refusal(resume + " --eval genomes.csv", ns, "cannot take --eval");
+
+  const fs::path empty = dir_ / "empty";
+  fs::create_directories(empty);
+  std::ofstream(empty / "config.json") << "{}\n";
+  expect_refusal("--resume " + empty.string(), empty, "holds no checkpoint");
+
+  const std::string good = slurp(ns / kCheckpointFileName);
+  const auto with_checkpoint = [&](const std::string& bytes) {
+    std::ofstream(ns / kCheckpointFileName, std::ios::binary) << bytes;
+  };
+  std::string version = good;
+  version[8] = 9;
+  with_checkpoint(version);
+  expect_refusal(resume, ns, "has format version 9; this build reads version 1");
+  std::string magic = good;
+  magic[0] = 'x';
+  with_checkpoint(magic);
+  expect_refusal(resume, ns, "bad magic");
+  with_checkpoint(good.substr(0, good.size() / 2));
+  expect_refusal(resume, ns, "checkpoint.bin is truncated");
+  with_checkpoint(good);
+  EXPECT_EQ(run(resume).exit_code, 0);
+
+  expect_error("--algo ns --budget 100 --checkpoint-every 0 --out " + (dir_ / "zero").string(), "--checkpoint-every");
+  EXPECT_FALSE(fs::exists(dir_ / "zero"));
+}
+
+TEST_F(RedarmCheckpoints, RefusesACheckpointOfAnotherTask) {
+  const fs::path maze = dir_ / "maze";
+  ASSERT_EQ(std::system((std::string(SERENE_HARDMAZE_BINARY) + " --algo ns --budget 300 --episode-steps 50 "
+                         "--checkpoint-every 100 --out " + maze.string() + " >/dev/null")
+                            .c_str()),
+            0);
+  keep_only_the_checkpoint(maze);
+  expect_refusal("--resume " + maze.string(), maze, "holds a checkpoint of task hardmaze; this is serene_redarm");
+}
+
+// Starts the binary as a child process, its output discarded.
+pid_t spawn_binary(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv{const_cast<char*>(SERENE_REDARM_BINARY)};
+  for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int failed = posix_spawn(&pid, SERENE_REDARM_BINARY, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return failed ? -1 : pid;
+}
+
+TEST_F(RedarmCheckpoints, ARunKilledWithSigkillBetweenCheckpointsResumesToTheUninterruptedResult) {
+  const std::vector<std::string> arguments = {"--algo", "ns", "--budget", "12000", "--seed", "2",
+                                              "--episode-steps", "30", "--threads", "2"};
+  const fs::path killed = dir_ / "killed", whole = dir_ / "whole";
+  std::vector<std::string> checkpointed = arguments;
+  for (const char* extra : {"--checkpoint-every", "2000", "--out"}) checkpointed.push_back(extra);
+  checkpointed.push_back(killed.string());
+  const pid_t child = spawn_binary(checkpointed);
+  ASSERT_GT(child, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(killed / kCheckpointFileName) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // well past the checkpoint, before the next
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the run ended before it was killed";
+  ASSERT_FALSE(fs::exists(killed / "summary.json"));
+  const long at = checkpointed_evaluations(killed);
+  EXPECT_GT(at, 0);
+  EXPECT_LT(at, 12000);
+
+  const Result resumed = run("--resume " + killed.string() + " --threads 1");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  std::string whole_arguments;
+  for (const std::string& argument : arguments) whole_arguments += argument + " ";
+  ASSERT_EQ(run(whole_arguments + "--out " + whole.string()).exit_code, 0);
+  expect_same_results(results_of(killed), results_of(whole));
+}
+
+}  // namespace
+}  // namespace serene
