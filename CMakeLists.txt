@@ -17,6 +17,8 @@ add_compile_options(-ffp-contract=off -fno-tree-slp-vectorize -Wall -Wextra)
 
 set(SERENE_WITH_MUJOCO AUTO CACHE STRING "Build the ant-maze task: AUTO (if libmujoco-dev is found), ON or OFF")
 set_property(CACHE SERENE_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
+set(SERENE_WITH_MPI AUTO CACHE STRING "Spread a run's batches over MPI ranks: AUTO (if an MPI library is found), ON or OFF")
+set_property(CACHE SERENE_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
 option(SERENE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SERENE_BUILD_BENCH "Build serene_bench (Google Benchmark)" ON)
 
@@ -30,6 +32,15 @@ if(NOT SERENE_WITH_MUJOCO STREQUAL "OFF")
   find_package(mujoco QUIET)
   if(SERENE_WITH_MUJOCO STREQUAL "ON" AND NOT mujoco_FOUND)
     message(FATAL_ERROR "SERENE_WITH_MUJOCO=ON but MuJoCo was not found (apt-get install libmujoco-dev)")
+  endif()
+endif()
+
+if(NOT SERENE_WITH_MPI STREQUAL "OFF")
+  # Only MPI's C API is used: its deprecated C++ bindings stay out of the headers.
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(SERENE_WITH_MPI STREQUAL "ON" AND NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "SERENE_WITH_MPI=ON but MPI was not found (apt-get install libopenmpi-dev openmpi-bin)")
   endif()
 endif()
 

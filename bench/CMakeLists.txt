@@ -11,3 +11,13 @@ target_link_libraries(serene_bench PRIVATE serene_task_curling serene_task_hardm
 if(mujoco_FOUND)
   target_link_libraries(serene_bench PRIVATE serene_task_antmaze)
 endif()
+
+# The MPI spread's batch latency (bench/README.md, "MPI"); run by scripts/bench-spread.sh.
+if(MPI_CXX_FOUND)
+  add_executable(serene_spread_latency spread_latency.cpp)
+  target_link_libraries(serene_spread_latency PRIVATE serene_task_hardmaze serene_task_redarm serene_experiment)
+  if(mujoco_FOUND)
+    target_link_libraries(serene_spread_latency PRIVATE serene_task_antmaze)
+    target_compile_definitions(serene_spread_latency PRIVATE SERENE_BENCH_ANTMAZE)
+  endif()
+endif()

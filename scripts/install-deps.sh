@@ -9,6 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   libmujoco-dev
+  libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy
 )
 

@@ -1,6 +1,7 @@
 # The command line, run folder and output files shared by every task binary.
 add_library(serene_experiment STATIC
   atomic_file.cpp
+  batch_split.cpp
   csv.cpp
   genome_file.cpp
   output_dir.cpp
@@ -9,3 +10,11 @@ add_library(serene_experiment STATIC
   task_binary.cpp
 )
 target_link_libraries(serene_experiment PUBLIC serene_algorithms serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+# One run over several MPI ranks (SERENE_WITH_MPI); without MPI the world is
+# always this process alone.
+if(MPI_CXX_FOUND)
+  target_sources(serene_experiment PRIVATE mpi_batches.cpp rank_world_mpi.cpp)
+  target_link_libraries(serene_experiment PUBLIC MPI::MPI_CXX)
+else()
+  target_sources(serene_experiment PRIVATE rank_world_alone.cpp)
+endif()

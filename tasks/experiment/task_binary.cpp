@@ -8,7 +8,6 @@
 #include "algorithms/bd_grid.hpp"
 #include "algorithms/registry.hpp"
 #include "algorithms/stagnation.hpp"
-#include "engine/parallel.hpp"
 #include "tasks/experiment/atomic_file.hpp"
 #include "tasks/experiment/genome_file.hpp"
 #include "tasks/experiment/output_dir.hpp"
@@ -30,7 +29,8 @@ struct UsageError : std::runtime_error {
 struct CommonFlags {
   std::string algorithm = "serene";
   long budget = 500000;
-  int threads = available_cores();
+  int threads = 1;  // per rank; the default is the rank's share of its node's cores
+  int ranks = 1;    // not a flag: the ranks the run's batches are spread over
   std::string out;
   bool overwrite = false;
   std::string eval;
@@ -74,6 +74,7 @@ json config_json(const CommonFlags& flags, const TaskBinding& task, const BatchE
           {"budget", flags.budget},
           {"seed", flags.algo.seed},
           {"threads", flags.threads},
+          {"ranks", flags.ranks},
           {"episode_steps", flags.episode_steps},
           {"metrics_every", flags.metrics_every},
           {"algorithm_settings",
@@ -219,9 +220,28 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
 }  // namespace
 
 int run_task_binary(int argc, char** argv, const TaskBinding& task) {
+  RankWorld world(argc, argv);
+  return run_task(argc, argv, task, world);
+}
+
+int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& world) {
   const std::string program = "serene_" + task.name;
   CommonFlags flags;
   flags.episode_steps = task.default_episode_steps;
+  flags.threads = world.threads_per_rank();
+  flags.ranks = world.size();
+  // Only rank 0 prints and writes; every way out of it releases the workers.
+  // Every rank parses the same flags, so a worker usually fails its setup
+  // just as rank 0 does; it then answers rank 0's batches with its error.
+  const auto finish = [&](int code, const std::string& error) {
+    if (!world.is_root()) {
+      world.serve(nullptr, error);
+      return 0;
+    }
+    if (!error.empty()) std::cerr << program << ": error: " << error << '\n';
+    world.stop_workers();
+    return code;
+  };
 
   CLI::App app{program + ": run a search algorithm on the " + task.name +
                " task, or replay genomes (--eval)."};
@@ -233,7 +253,9 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
   }())->capture_default_str();
   app.add_option("--budget", flags.budget, "Evaluations to spend (the paper: 500000)")->capture_default_str();
   app.add_option("--seed", flags.algo.seed, "Seed of every random draw; one seed fixes a run")->capture_default_str();
-  app.add_option("--threads", flags.threads, "Threads that evaluate a batch (default: all cores)")->capture_default_str();
+  app.add_option("--threads", flags.threads,
+                 "Threads that evaluate a batch, per MPI rank (default: all cores, shared among the ranks of a node)")
+      ->capture_default_str();
   app.add_option("--out", flags.out,
                  "Run folder (experiment) or results CSV (with --eval)")->required();
   app.add_flag("--overwrite", flags.overwrite, "Replace the results already in --out");
@@ -284,11 +306,10 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
+    if (world.is_root()) std::cout << app.help();
+    return finish(0, "");
   } catch (const CLI::ParseError& error) {
-    std::cerr << program << ": error: " << error.what() << '\n';
-    return 2;
+    return finish(2, error.what());
   }
 
   flags.algo.serene.novelty_exclusion =
@@ -301,13 +322,17 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
     } catch (const std::invalid_argument& error) {
       throw UsageError(error.what());
     }
-    return flags.eval.empty() ? experiment(flags, task, *evaluator) : replay(flags, task, *evaluator);
+    if (!world.is_root()) {
+      world.serve(evaluator.get(), "");
+      return 0;
+    }
+    const std::unique_ptr<BatchEvaluator> spread = world.spread(*evaluator);
+    BatchEvaluator& batches = spread ? *spread : *evaluator;
+    return finish(flags.eval.empty() ? experiment(flags, task, batches) : replay(flags, task, batches), "");
   } catch (const UsageError& error) {
-    std::cerr << program << ": error: " << error.what() << '\n';
-    return 2;
+    return finish(2, error.what());
   } catch (const std::exception& error) {
-    std::cerr << program << ": error: " << error.what() << '\n';
-    return 1;
+    return finish(1, error.what());
   }
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/evaluation.hpp"
+#include "tasks/experiment/rank_world.hpp"
 
 namespace serene {
 
@@ -33,7 +34,12 @@ struct TaskBinding {
 
 // Parses the command line, runs, and returns the process exit code: 0 on
 // success, 2 on a usage error, 1 on a failure while running. Every error is
-// one line on stderr: "serene_<task>: error: ...".
+// one line on stderr: "serene_<task>: error: ...". Started by an MPI
+// launcher, it spreads the run's batches over the ranks (RankWorld).
 int run_task_binary(int argc, char** argv, const TaskBinding& task);
+
+// The same over a given world; RankWorld() runs the whole run in this
+// process whatever the launch (one run per rank of a campaign).
+int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& world);
 
 }  // namespace serene

@@ -44,10 +44,12 @@ class TaskBinaryTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& arguments) const {
+  Result run(const std::string& arguments) const { return run_command(binary_ + " " + arguments); }
+
+  // Any shell command, its output captured like run()'s.
+  Result run_command(const std::string& shell_command) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command =
-        binary_ + " " + arguments + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+    const std::string command = shell_command + " >" + out.string() + " 2>" + err.string() + " </dev/null";
     const int status = std::system(command.c_str());
     Result result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
     fs::remove(out);
