@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # README's first command: installs what is missing, builds, runs the default
-# experiment (SERENE, NS and random search on the redundant arm, seed 1) and
-# plots it.
-# Results go to runs/default/ (replaced on every call).
+# campaign (SERENE, NS and random search on the redundant arm, seeds 1-3) and
+# draws its figures and summary table, printing their paths.
+# BUDGET (20000 evaluations a run) and SEEDS (1-3) change the grid; results go
+# to runs/default/budget_<BUDGET>/, and a second call reuses the runs already
+# complete there.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
-out="$root/runs/default"
-budget=${BUDGET:-50000}
-for algo in serene ns rnd; do
-  "$root/build/tasks/redarm/serene_redarm" --algo "$algo" --budget "$budget" --seed 1 \
-    --out "$out/redarm_$algo" --overwrite
-done
-/usr/bin/python3 "$root/scripts/plot_runs.py" --out "$out/plots" "$out/redarm_serene" "$out/redarm_ns" "$out/redarm_rnd"
+budget=${BUDGET:-20000}
+out="$root/runs/default/budget_$budget"
+"$root/build/tasks/campaign/serene_campaign" --tasks redarm --algos serene,ns,rnd --seeds "${SEEDS:-1-3}" \
+  --budget "$budget" --out "$out"
+/usr/bin/python3 "$root/scripts/plot_campaign.py" "$out"

@@ -6,12 +6,15 @@ if(NOT mujoco_FOUND)
 endif()
 add_executable(serene_tests ${test_sources} support/golden_csv.cpp)
 target_include_directories(serene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(serene_tests PRIVATE serene_task_curling serene_task_hardmaze serene_task_redarm serene_experiment GTest::gtest_main)
+target_link_libraries(serene_tests PRIVATE serene_task_curling serene_task_hardmaze serene_task_redarm serene_experiment
+  serene_campaign_lib GTest::gtest_main)
 target_compile_definitions(serene_tests PRIVATE
   SERENE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SERENE_REDARM_BINARY="$<TARGET_FILE:serene_redarm>"
-  SERENE_HARDMAZE_BINARY="$<TARGET_FILE:serene_hardmaze>")
-add_dependencies(serene_tests serene_redarm serene_hardmaze)
+  SERENE_HARDMAZE_BINARY="$<TARGET_FILE:serene_hardmaze>"
+  SERENE_CAMPAIGN_BINARY="$<TARGET_FILE:serene_campaign>"
+  SERENE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+add_dependencies(serene_tests serene_redarm serene_hardmaze serene_campaign)
 if(mujoco_FOUND)
   target_link_libraries(serene_tests PRIVATE serene_task_antmaze)
   target_compile_definitions(serene_tests PRIVATE SERENE_ANTMAZE_BINARY="$<TARGET_FILE:serene_antmaze>")

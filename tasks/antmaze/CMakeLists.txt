@@ -20,5 +20,9 @@ target_link_libraries(serene_task_antmaze PUBLIC serene_engine mujoco::mujoco)
 target_compile_definitions(serene_task_antmaze PRIVATE
   SERENE_ANTMAZE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze.xml")
 
+# The task as seen by the shared command line, for serene_antmaze and serene_campaign.
+add_library(serene_binding_antmaze STATIC antmaze_binding.cpp)
+target_link_libraries(serene_binding_antmaze PUBLIC serene_experiment PRIVATE serene_task_antmaze)
+
 add_executable(serene_antmaze main.cpp)
-target_link_libraries(serene_antmaze PRIVATE serene_task_antmaze serene_experiment)
+target_link_libraries(serene_antmaze PRIVATE serene_binding_antmaze)

@@ -6,9 +6,9 @@
 
 namespace serene {
 
-ProgressLine::ProgressLine(std::string label)
+ProgressLine::ProgressLine(std::string label, bool wanted)
     : label_(std::move(label)),
-      enabled_(isatty(STDERR_FILENO) != 0),
+      enabled_(wanted && isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 

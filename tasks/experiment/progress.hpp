@@ -1,6 +1,7 @@
 #pragma once
 // Progress of a run on a terminal: evaluations done, rate, ETA. Silent when
-// stderr is not a terminal (CI logs, campaigns).
+// stderr is not a terminal (CI logs) or when not wanted (--quiet: campaign
+// runs side by side would garble each other's line).
 #include <chrono>
 #include <string>
 
@@ -8,7 +9,7 @@ namespace serene {
 
 class ProgressLine {
  public:
-  explicit ProgressLine(std::string label);
+  ProgressLine(std::string label, bool wanted);
   void update(long done, long total);
   // Ends the line (if one was drawn).
   void finish();

@@ -33,6 +33,7 @@ struct CommonFlags {
   int threads = available_cores();
   std::string out;
   bool overwrite = false;
+  bool quiet = false;
   std::string eval;
   int episode_steps = 0;
   long metrics_every = 1000;
@@ -148,7 +149,8 @@ int replay(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator& ev
   Evaluations results;
   evaluator.evaluate(genomes, results);
   write_file_atomically(flags.out, replay_csv(results, evaluator.final_state_columns()));
-  std::cout << "serene_" << task.name << ": replayed " << genomes.rows() << " genomes into " << flags.out << '\n';
+  if (!flags.quiet)
+    std::cout << "serene_" << task.name << ": replayed " << genomes.rows() << " genomes into " << flags.out << '\n';
   return 0;
 }
 
@@ -166,7 +168,7 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
   const int areas = evaluator.problem().reward_areas;
   EvaluationBudget budget(evaluator, flags.budget, flags.metrics_every);
   MetricsWriter metrics_writer((dir / "metrics.csv").string(), areas);
-  ProgressLine progress("serene_" + task.name + " " + flags.algorithm);
+  ProgressLine progress("serene_" + task.name + " " + flags.algorithm, !flags.quiet);
   budget.on_progress = [&](long used, long total) {
     progress.update(used, total);
     metrics_writer.maybe_write(budget);
@@ -210,6 +212,7 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
   summary["evaluations_per_second"] = wall > 0 ? final_row.evaluations / wall : 0.0;
   write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");
 
+  if (flags.quiet) return 0;
   std::cout << "serene_" << task.name << ": " << flags.algorithm << " ran " << final_row.evaluations
             << " evaluations in " << wall << " s (" << static_cast<long>(summary["evaluations_per_second"].get<double>())
             << " evals/s); coverage " << final_row.coverage << "; results in " << flags.out << '\n';
@@ -237,6 +240,7 @@ int run_task_binary(int argc, char** argv, const TaskBinding& task) {
   app.add_option("--out", flags.out,
                  "Run folder (experiment) or results CSV (with --eval)")->required();
   app.add_flag("--overwrite", flags.overwrite, "Replace the results already in --out");
+  app.add_flag("--quiet", flags.quiet, "No progress line and no closing line; errors are still printed");
   app.add_option("--eval", flags.eval,
                  "Replay mode: evaluate the genomes of this CSV (one per row, genes only, optional header)");
   app.add_option("--episode-steps", flags.episode_steps, "Steps of an episode")->capture_default_str();

@@ -10,5 +10,9 @@ target_link_libraries(serene_task_hardmaze PUBLIC serene_engine)
 target_compile_definitions(serene_task_hardmaze PRIVATE
   SERENE_HARDMAZE_MAP="${CMAKE_CURRENT_SOURCE_DIR}/assets/maze_hard.pbm")
 
+# The task as seen by the shared command line, for serene_hardmaze and serene_campaign.
+add_library(serene_binding_hardmaze STATIC hardmaze_binding.cpp)
+target_link_libraries(serene_binding_hardmaze PUBLIC serene_experiment PRIVATE serene_task_hardmaze)
+
 add_executable(serene_hardmaze main.cpp)
-target_link_libraries(serene_hardmaze PRIVATE serene_task_hardmaze serene_experiment)
+target_link_libraries(serene_hardmaze PRIVATE serene_binding_hardmaze)

@@ -1,31 +1,4 @@
 // serene_hardmaze: the libfastsim-compatible HardMaze wired to the search algorithms.
-#include "tasks/experiment/task_binary.hpp"
-#include "tasks/hardmaze/hardmaze_evaluator.hpp"
+#include "tasks/hardmaze/hardmaze_binding.hpp"
 
-int main(int argc, char** argv) {
-  using namespace serene;
-  std::string map_path = hardmaze::default_map_path();
-  TaskBinding task;
-  task.name = "hardmaze";
-  task.default_episode_steps = hardmaze::kEpisodeSteps;
-  task.add_options = [&](CLI::App& app) {
-    app.add_option("--map", map_path, "Maze bitmap (binary PBM, P4), covering the 600 x 600 world")
-        ->capture_default_str();
-  };
-  task.describe = [&] {
-    // Reward areas in BD units (world / 600), for plots; the map for backgrounds.
-    nlohmann::json areas = nlohmann::json::array();
-    for (const RewardArea& area : hardmaze::kRewardAreas)
-      areas.push_back({area.x / hardmaze::kWorldSize, area.y / hardmaze::kWorldSize,
-                       area.radius / hardmaze::kWorldSize});
-    return nlohmann::json{{"map", map_path}, {"world_size", hardmaze::kWorldSize}, {"reward_areas", areas}};
-  };
-  task.make_evaluator = [&](const TaskRuntime& runtime) {
-    hardmaze::HardmazeSettings settings;
-    settings.episode_steps = runtime.episode_steps;
-    settings.threads = runtime.threads;
-    auto map = std::make_shared<const hardmaze::MazeMap>(hardmaze::read_pbm(map_path), hardmaze::kWorldSize);
-    return std::unique_ptr<BatchEvaluator>(new hardmaze::HardmazeEvaluator(map, settings));
-  };
-  return run_task_binary(argc, argv, task);
-}
+int main(int argc, char** argv) { return serene::run_task_binary(argc, argv, serene::hardmaze_binding()); }

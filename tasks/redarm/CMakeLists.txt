@@ -5,5 +5,9 @@ add_library(serene_task_redarm STATIC
 )
 target_link_libraries(serene_task_redarm PUBLIC serene_engine)
 
+# The task as seen by the shared command line, for serene_redarm and serene_campaign.
+add_library(serene_binding_redarm STATIC redarm_binding.cpp)
+target_link_libraries(serene_binding_redarm PUBLIC serene_experiment PRIVATE serene_task_redarm)
+
 add_executable(serene_redarm main.cpp)
-target_link_libraries(serene_redarm PRIVATE serene_task_redarm serene_experiment)
+target_link_libraries(serene_redarm PRIVATE serene_binding_redarm)

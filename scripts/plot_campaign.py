@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+"""The paper's figures (§6, SPEC §5) and the summary table of a campaign folder
+written by serene_campaign.
+
+Writes, and prints the paths of:
+  CAMPAIGN_DIR/figures/coverage.{png,pdf}      coverage against evaluations, mean ± std over
+                                               seeds, one panel per task, one line per algorithm
+  CAMPAIGN_DIR/figures/max_reward.{png,pdf}    max reward against evaluations, one row of panels
+                                               per task, one panel per reward area
+  CAMPAIGN_DIR/figures/budget_split.{png,pdf}  a stacked bar per algorithm: the share of the
+                                               budget unrewarded (exploration), then in each area
+  CAMPAIGN_DIR/figures/archives.{png,pdf}      the final archives of the first seed, one panel
+                                               per (task, algorithm), over the task's picture
+  CAMPAIGN_DIR/summary.md, summary.csv         final coverage and max reward per area,
+                                               mean ± std, per (task, algorithm)
+Runs without summary.json (unfinished) are left out, and named on stderr.
+Usage: plot_campaign.py CAMPAIGN_DIR
+"""
+import argparse
+import os
+import sys
+
+from serene_plots import draw_task, legend, plt, save, scatter_archives
+from serene_results import (curve_mean_std, mean_std, read_json, read_run, summary_csv, summary_markdown,
+                            summary_rows, write_atomically)
+
+FORMATS = ("png", "pdf")
+
+
+def read_campaign(folder):
+    """campaign.json's grid and the complete runs: {(task, algorithm): [run, ...]} in seed order."""
+    grid = read_json(os.path.join(folder, "campaign.json"))
+    runs, missing = {}, []
+    for task in grid["tasks"]:
+        for algorithm in grid["algorithms"]:
+            for seed in grid["seeds"]:
+                path = os.path.join(folder, task, algorithm, "seed_%d" % seed)
+                if os.path.exists(os.path.join(path, "summary.json")):
+                    runs.setdefault((task, algorithm), []).append(read_run(path))
+                else:
+                    missing.append(path)
+    return grid, runs, missing
+
+
+def colour(grid, algorithm):
+    return plt.get_cmap("tab10")(grid["algorithms"].index(algorithm) % 10)
+
+
+def band(ax, runs, name, label, c):
+    """The mean of a metrics column over runs, with a ± one std band."""
+    evaluations, means, stds = curve_mean_std(runs, name)
+    ax.plot(evaluations, means, color=c, label=label, marker="o" if len(evaluations) == 1 else None)
+    ax.fill_between(evaluations, [m - s for m, s in zip(means, stds)], [m + s for m, s in zip(means, stds)],
+                    color=c, alpha=0.2, linewidth=0)
+
+
+def algorithms_of(grid, runs, task):
+    return [a for a in grid["algorithms"] if (task, a) in runs]
+
+
+def plot_coverage(grid, runs, out):
+    tasks = grid["tasks"]
+    fig, axes = plt.subplots(1, len(tasks), figsize=(4.5 * len(tasks), 3.6), squeeze=False)
+    for ax, task in zip(axes[0], tasks):
+        for algorithm in algorithms_of(grid, runs, task):
+            band(ax, runs[(task, algorithm)], "coverage", algorithm, colour(grid, algorithm))
+        ax.set_title(task)
+        ax.set_xlabel("evaluations")
+        ax.set_ylim(0, 1)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0][0].set_ylabel("coverage (50 x 50 grid)")
+    return save(fig, out, "coverage", FORMATS)
+
+
+def areas_of(runs, task):
+    return next(r for (t, _), rs in runs.items() if t == task for r in rs)["config"]["problem"]["reward_areas"]
+
+
+def plot_max_reward(grid, runs, out):
+    tasks = [t for t in grid["tasks"] if any(key[0] == t for key in runs)]
+    columns = max(areas_of(runs, t) for t in tasks)
+    fig, axes = plt.subplots(len(tasks), columns, figsize=(4 * columns, 3.2 * len(tasks)), squeeze=False)
+    for row, task in zip(axes, tasks):
+        areas = areas_of(runs, task)
+        for a, ax in enumerate(row):
+            if a >= areas:
+                ax.axis("off")
+                continue
+            for algorithm in algorithms_of(grid, runs, task):
+                band(ax, runs[(task, algorithm)], "max_reward_area_%d" % a, algorithm, colour(grid, algorithm))
+            ax.set_title("%s, area %d" % (task, a))
+            ax.set_xlabel("evaluations")
+            ax.set_ylim(0, 1.05)
+            ax.grid(alpha=0.3)
+        row[0].set_ylabel("max reward")
+        row[0].legend(fontsize=8)
+    return save(fig, out, "max_reward", FORMATS)
+
+
+def plot_budget_split(grid, runs, out):
+    tasks = [t for t in grid["tasks"] if any(key[0] == t for key in runs)]
+    width = max(4.5, 1.0 * len(grid["algorithms"]) + 1.5)
+    fig, axes = plt.subplots(1, len(tasks), figsize=(width * len(tasks), 3.8), squeeze=False)
+    for ax, task in zip(axes[0], tasks):
+        algorithms = algorithms_of(grid, runs, task)
+        areas = areas_of(runs, task)
+        parts = ["exploration"] + ["area %d" % a for a in range(areas)]
+        bottoms = [0.0] * len(algorithms)
+        for p, part in enumerate(parts):
+            shares = []
+            for algorithm in algorithms:
+                summaries = [run["summary"] for run in runs[(task, algorithm)]]
+                counts = [s["evals_exploration"] if p == 0 else s["evals_per_area"][p - 1] for s in summaries]
+                shares.append(mean_std([c / s["evaluations"] for c, s in zip(counts, summaries)])[0])
+            ax.bar(algorithms, shares, bottom=bottoms, label=part,
+                   color="0.75" if p == 0 else plt.get_cmap("Set1")(p - 1))
+            bottoms = [b + s for b, s in zip(bottoms, shares)]
+        ax.set_title(task)
+        ax.set_ylim(0, 1)
+        ax.set_ylabel("share of the evaluations (mean over seeds)")
+        ax.legend(fontsize=8, loc="lower right")
+    return save(fig, out, "budget_split", FORMATS)
+
+
+def plot_archives(grid, runs, out):
+    tasks = [t for t in grid["tasks"] if any(key[0] == t for key in runs)]
+    algorithms = grid["algorithms"]
+    fig, axes = plt.subplots(len(tasks), len(algorithms), figsize=(3.6 * len(algorithms), 3.8 * len(tasks)),
+                             squeeze=False)
+    for row, task in zip(axes, tasks):
+        for ax, algorithm in zip(row, algorithms):
+            if (task, algorithm) not in runs:
+                ax.axis("off")
+                continue
+            run = runs[(task, algorithm)][0]
+            draw_task(ax, run["config"])
+            scatter_archives(ax, run)
+            ax.set_title("%s %s, seed %s" % (task, algorithm, run["config"]["seed"]), fontsize=9)
+            legend(ax, fontsize=6, loc="upper right")
+    return save(fig, out, "archives", FORMATS)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("campaign", help="campaign folder (with campaign.json)")
+    args = parser.parse_args()
+    try:
+        grid, runs, missing = read_campaign(args.campaign)
+    except (OSError, ValueError, KeyError) as error:
+        sys.exit("plot_campaign.py: error: cannot read campaign %s: %s" % (args.campaign, error))
+    for path in missing:
+        print("plot_campaign.py: not complete, left out: %s" % path, file=sys.stderr)
+    if not runs:
+        sys.exit("plot_campaign.py: error: %s holds no complete run" % args.campaign)
+    figures = os.path.join(args.campaign, "figures")
+    os.makedirs(figures, exist_ok=True)
+    paths = plot_coverage(grid, runs, figures) + plot_max_reward(grid, runs, figures)
+    paths += plot_budget_split(grid, runs, figures) + plot_archives(grid, runs, figures)
+    rows = summary_rows([run["summary"] for group in runs.values() for run in group])
+    for name, text in (("summary.md", summary_markdown(rows)), ("summary.csv", summary_csv(rows))):
+        path = os.path.join(args.campaign, name)
+        write_atomically(path, text)
+        paths.append(path)
+    for path in paths:
+        print(path)
+
+
+if __name__ == "__main__":
+    main()

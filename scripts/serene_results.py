@@ -1,0 +1,123 @@
+"""Reading the folders the serene binaries write, and their statistics.
+
+Shared by plot_runs.py, summarize_runs.py and plot_campaign.py; needs no
+matplotlib. A run folder holds config.json, metrics.csv, the *_archive.csv
+files and, once finished, summary.json (README, "Run folder").
+"""
+import csv
+import json
+import os
+import statistics
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def read_run(path):
+    """A run folder: its config, metrics rows, archives and summary (None if unfinished)."""
+    config = read_json(os.path.join(path, "config.json"))
+    archives = {}
+    for name in sorted(os.listdir(path)):
+        if name.endswith("_archive.csv"):
+            archives[name[: -len(".csv")]] = read_csv(os.path.join(path, name))
+    summary_path = os.path.join(path, "summary.json")
+    return {
+        "path": path,
+        "config": config,
+        "metrics": read_csv(os.path.join(path, "metrics.csv")),
+        "archives": archives,
+        "summary": read_json(summary_path) if os.path.exists(summary_path) else None,
+        "label": "%s %s (seed %s)" % (config["task"], config["algorithm"], config["seed"]),
+    }
+
+
+def column(rows, name):
+    return [float(row[name]) for row in rows]
+
+
+def mean_std(values):
+    """Mean and sample standard deviation (0 for a single value)."""
+    return statistics.mean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
+
+
+def curve_mean_std(runs, name):
+    """(evaluations, means, stds) of metrics column `name` over runs of one budget.
+
+    Rows of runs with the same budget and --metrics-every line up; a shorter
+    curve (never expected) cuts all of them to its length.
+    """
+    length = min(len(run["metrics"]) for run in runs)
+    evaluations = column(runs[0]["metrics"][:length], "evaluations")
+    curves = [column(run["metrics"][:length], name) for run in runs]
+    stats = [mean_std([curve[i] for curve in curves]) for i in range(length)]
+    return evaluations, [m for m, _ in stats], [s for _, s in stats]
+
+
+def summary_rows(summaries):
+    """One row per (task, algorithm), sorted: final metrics as (mean, std) over its runs."""
+    groups = {}
+    for summary in summaries:
+        groups.setdefault((summary["task"], summary["algorithm"]), []).append(summary)
+    rows = []
+    for (task, algorithm), runs in sorted(groups.items()):
+        areas = len(runs[0]["max_reward_per_area"])
+        rows.append({
+            "task": task,
+            "algorithm": algorithm,
+            "runs": len(runs),
+            "coverage": mean_std([s["coverage"] for s in runs]),
+            # The first archive by name: novelty_archive (NS, SERENE, NSGA-II, RND), elite_archive (ME, CMA-ME).
+            "archive_coverage": mean_std([s["archives"][sorted(s["archives"])[0]]["coverage"] for s in runs]),
+            "max_reward": [mean_std([s["max_reward_per_area"][a] for s in runs]) for a in range(areas)],
+            "evals_per_second": statistics.mean(s["evaluations_per_second"] for s in runs),
+        })
+    return rows
+
+
+def summary_markdown(rows):
+    """The rows as README's Markdown table."""
+    areas = max(len(row["max_reward"]) for row in rows)
+    header = ["task", "algorithm", "runs", "coverage", "archive coverage"]
+    header += ["max reward area %d" % a for a in range(areas)] + ["evals/s"]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows:
+        cells = [row["task"], row["algorithm"], str(row["runs"]), "%.3f ± %.3f" % row["coverage"],
+                 "%.3f ± %.3f" % row["archive_coverage"]]
+        cells += ["%.3f ± %.3f" % row["max_reward"][a] if a < len(row["max_reward"]) else "" for a in range(areas)]
+        cells += ["%.0f" % row["evals_per_second"]]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def summary_csv(rows):
+    """The rows as CSV, mean and std in separate columns (empty for an area the task lacks)."""
+    areas = max(len(row["max_reward"]) for row in rows)
+    header = ["task", "algorithm", "runs", "coverage_mean", "coverage_std", "archive_coverage_mean",
+              "archive_coverage_std"]
+    for a in range(areas):
+        header += ["max_reward_area_%d_mean" % a, "max_reward_area_%d_std" % a]
+    header.append("evaluations_per_second")
+    lines = [",".join(header)]
+    for row in rows:
+        cells = [row["task"], row["algorithm"], str(row["runs"])]
+        cells += ["%.17g" % v for v in row["coverage"] + row["archive_coverage"]]
+        for a in range(areas):
+            cells += ["%.17g" % v for v in row["max_reward"][a]] if a < len(row["max_reward"]) else ["", ""]
+        cells.append("%.17g" % row["evals_per_second"])
+        lines.append(",".join(cells))
+    return "\n".join(lines) + "\n"
+
+
+def write_atomically(path, text):
+    """Writes `text` to a temporary name, then renames it over `path`."""
+    temporary = "%s.tmp-%d" % (path, os.getpid())
+    with open(temporary, "w") as f:
+        f.write(text)
+    os.replace(temporary, path)

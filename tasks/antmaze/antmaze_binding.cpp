@@ -1,0 +1,60 @@
+#include "tasks/antmaze/antmaze_binding.hpp"
+
+#include <mutex>
+
+#include "tasks/antmaze/antmaze_evaluator.hpp"
+
+namespace serene {
+
+namespace {
+
+struct AntmazeFlags {
+  std::string model_path = antmaze::default_model_path();
+  std::string reset_noise = "on";
+};
+
+}  // namespace
+
+TaskBinding antmaze_binding() {
+  auto flags = std::make_shared<AntmazeFlags>();
+  TaskBinding task;
+  task.name = "antmaze";
+  task.default_episode_steps = antmaze::kEpisodeSteps;
+  task.add_options = [flags](CLI::App& app) {
+    app.add_option("--model", flags->model_path, "MJCF model of the ant in the maze")->capture_default_str();
+    app.add_option("--reset-noise", flags->reset_noise,
+                   "on: every episode starts from qpos0 + U(-0.1, 0.1), velocity N(0, 0.1^2), drawn once from "
+                   "--seed (the original); off: from qpos0 at rest")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
+  };
+  task.describe = [flags] {
+    // Reward areas in BD units, for plots.
+    nlohmann::json areas = nlohmann::json::array();
+    for (const RewardArea& area : antmaze::kRewardAreas)
+      areas.push_back({antmaze::to_bd(area.x), antmaze::to_bd(area.y), area.radius / antmaze::kArenaSize});
+    return nlohmann::json{{"model", flags->model_path},
+                          {"reset_noise", flags->reset_noise},
+                          {"frame_skip", antmaze::kFrameSkip},
+                          {"reward_areas", areas}};
+  };
+  task.make_evaluator = [flags](const TaskRuntime& runtime) {
+    antmaze::AntmazeSettings settings;
+    settings.episode_steps = runtime.episode_steps;
+    settings.threads = runtime.threads;
+    settings.reset_noise = flags->reset_noise == "on";
+    settings.seed = runtime.seed;
+    // MuJoCo's XML loader keeps the last parsed model in a global (for
+    // mj_saveLastXML): runs side by side in serene_campaign load one at a time.
+    static std::mutex loading;
+    std::shared_ptr<const antmaze::AntModel> model;
+    {
+      const std::lock_guard<std::mutex> lock(loading);
+      model = std::make_shared<const antmaze::AntModel>(flags->model_path);
+    }
+    return std::unique_ptr<BatchEvaluator>(new antmaze::AntmazeEvaluator(model, settings));
+  };
+  return task;
+}
+
+}  // namespace serene

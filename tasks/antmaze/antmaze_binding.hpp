@@ -1,0 +1,10 @@
+#pragma once
+// The ant maze as a task of the shared command line (serene_antmaze, serene_campaign).
+#include "tasks/experiment/task_binary.hpp"
+
+namespace serene {
+
+// A fresh binding owning its flag values, so that several runs can coexist.
+TaskBinding antmaze_binding();
+
+}  // namespace serene

@@ -1,0 +1,50 @@
+#include "tasks/curling/curling_binding.hpp"
+
+#include "tasks/curling/curling_evaluator.hpp"
+
+namespace serene {
+
+namespace {
+
+struct CurlingFlags {
+  std::string backend = "box2d";
+};
+
+// The four walls as [x_min, y_min, x_max, y_max] in the table frame (BD
+// units), for plots: boxes centred on the table's edges.
+nlohmann::json walls_json() {
+  const double half = curling::kTableSize / 2, thick = curling::kWallHalfThickness;
+  return nlohmann::json::array({{-half - thick, -half, -half + thick, half},
+                                {half - thick, -half, half + thick, half},
+                                {-half, half - thick, half, half + thick},
+                                {-half, -half - thick, half, -half + thick}});
+}
+
+}  // namespace
+
+TaskBinding curling_binding() {
+  auto flags = std::make_shared<CurlingFlags>();
+  TaskBinding task;
+  task.name = "curling";
+  task.default_episode_steps = curling::kEpisodeSteps;
+  task.add_options = [flags](CLI::App& app) {
+    app.add_option("--backend", flags->backend, "Physics: box2d (Box2D 2.4.1, the original setup)")
+        ->check(CLI::IsMember({"box2d"}))
+        ->capture_default_str();
+  };
+  task.describe = [flags] {
+    nlohmann::json areas = nlohmann::json::array();
+    for (const RewardArea& area : curling::kRewardAreas) areas.push_back({area.x, area.y, area.radius});
+    return nlohmann::json{{"backend", flags->backend}, {"reward_areas", areas}, {"walls", walls_json()}};
+  };
+  task.make_evaluator = [flags](const TaskRuntime& runtime) {
+    curling::CurlingSettings settings;
+    settings.episode_steps = runtime.episode_steps;
+    settings.threads = runtime.threads;
+    settings.backend = curling::parse_backend(flags->backend);
+    return std::unique_ptr<BatchEvaluator>(new curling::CurlingEvaluator(settings));
+  };
+  return task;
+}
+
+}  // namespace serene

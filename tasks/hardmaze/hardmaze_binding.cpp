@@ -1,0 +1,42 @@
+#include "tasks/hardmaze/hardmaze_binding.hpp"
+
+#include "tasks/hardmaze/hardmaze_evaluator.hpp"
+
+namespace serene {
+
+namespace {
+
+struct HardmazeFlags {
+  std::string map_path = hardmaze::default_map_path();
+};
+
+}  // namespace
+
+TaskBinding hardmaze_binding() {
+  auto flags = std::make_shared<HardmazeFlags>();
+  TaskBinding task;
+  task.name = "hardmaze";
+  task.default_episode_steps = hardmaze::kEpisodeSteps;
+  task.add_options = [flags](CLI::App& app) {
+    app.add_option("--map", flags->map_path, "Maze bitmap (binary PBM, P4), covering the 600 x 600 world")
+        ->capture_default_str();
+  };
+  task.describe = [flags] {
+    // Reward areas in BD units (world / 600), for plots; the map for backgrounds.
+    nlohmann::json areas = nlohmann::json::array();
+    for (const RewardArea& area : hardmaze::kRewardAreas)
+      areas.push_back({area.x / hardmaze::kWorldSize, area.y / hardmaze::kWorldSize,
+                       area.radius / hardmaze::kWorldSize});
+    return nlohmann::json{{"map", flags->map_path}, {"world_size", hardmaze::kWorldSize}, {"reward_areas", areas}};
+  };
+  task.make_evaluator = [flags](const TaskRuntime& runtime) {
+    hardmaze::HardmazeSettings settings;
+    settings.episode_steps = runtime.episode_steps;
+    settings.threads = runtime.threads;
+    auto map = std::make_shared<const hardmaze::MazeMap>(hardmaze::read_pbm(flags->map_path), hardmaze::kWorldSize);
+    return std::unique_ptr<BatchEvaluator>(new hardmaze::HardmazeEvaluator(map, settings));
+  };
+  return task;
+}
+
+}  // namespace serene

@@ -1,0 +1,10 @@
+#pragma once
+// HardMaze as a task of the shared command line (serene_hardmaze, serene_campaign).
+#include "tasks/experiment/task_binary.hpp"
+
+namespace serene {
+
+// A fresh binding owning its flag values, so that several runs can coexist.
+TaskBinding hardmaze_binding();
+
+}  // namespace serene

@@ -1,0 +1,195 @@
+// serene_campaign as a researcher runs it: the run folders of a tiny grid,
+// skipping complete runs, redoing partial ones, both parallel modes, the
+// campaign.json guard, failures and interrupts, and one-line errors.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "support/folder_snapshot.hpp"
+#include "support/task_binary_test.hpp"
+
+extern char** environ;
+
+namespace serene {
+namespace {
+
+namespace fs = std::filesystem;
+using serene::testing::folder_contents;
+using serene::testing::folder_snapshot;
+using serene::testing::Result;
+using serene::testing::slurp;
+
+// Two algorithms x two seeds on the arm at a small budget: about a second.
+const std::string kTinyGrid = "--tasks redarm --algos serene,ns --seeds 1-2 --budget 2000";
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+class CampaignBinary : public serene::testing::TaskBinaryTest {
+ protected:
+  CampaignBinary() : TaskBinaryTest(SERENE_CAMPAIGN_BINARY, "serene_campaign") {}
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+};
+
+TEST_F(CampaignBinary, BadFlagsGiveOneLineErrors) {
+  const std::string to = " --out " + out("c");
+  expect_error("--budget 10 --seeds 3-1" + to, "--seeds: range '3-1' ends before it starts");
+  expect_error("--budget 0" + to, "--budget: '0' is not a positive number");
+  expect_error("--budget 10 --tasks redarm,maze" + to, "--tasks: unknown name 'maze'");
+  expect_error("--budget 10 --algos ns,bogus" + to, "--algos: unknown name 'bogus'");
+  expect_error("--budget hardmaze=10 --tasks redarm,hardmaze" + to, "no budget for task redarm");
+  expect_error("--budget 10 --parallel threads" + to, "--parallel");
+  expect_error("--budget 10 --threads 0" + to, "--threads must be at least 1");
+  expect_error("--budget 10" + to + " -- --seed 3", "--seed is set by the campaign itself");
+  expect_error("--budget 10", "--out");
+  EXPECT_FALSE(fs::exists(out("c")));
+  // A folder that is not a campaign is left alone.
+  write_file("notes.txt", "precious");
+  expect_error("--budget 10 --out " + dir_.string(), "holds no campaign.json");
+  EXPECT_EQ(slurp(dir_ / "notes.txt"), "precious");
+}
+
+TEST_F(CampaignBinary, TinyCampaignWritesRunFoldersThenSkipsThemUntouched) {
+  const Result first = run(kTinyGrid + " --out " + out("c"));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(count(first.out, ": done in "), 4u) << first.out;
+  EXPECT_NE(first.out.find("[4/4] "), std::string::npos) << first.out;
+  for (const char* algorithm : {"serene", "ns"})
+    for (const char* seed : {"seed_1", "seed_2"}) {
+      const fs::path run = dir_ / "c" / "redarm" / algorithm / seed;
+      for (const char* file : {"config.json", "metrics.csv", "novelty_archive.csv", "summary.json"})
+        EXPECT_TRUE(fs::exists(run / file)) << run / file;
+      const auto config = nlohmann::json::parse(slurp(run / "config.json"));
+      EXPECT_EQ(config["algorithm"], algorithm);
+      EXPECT_EQ(config["budget"], 2000);
+      EXPECT_EQ("seed_" + std::to_string(config["seed"].get<int>()), seed);
+    }
+  const auto record = nlohmann::json::parse(slurp(dir_ / "c" / "campaign.json"));
+  EXPECT_EQ(record["seeds"], nlohmann::json::parse("[1, 2]"));
+  EXPECT_EQ(record["budgets"]["redarm"], 2000);
+
+  const auto before = folder_snapshot(dir_ / "c");
+  const Result second = run(kTinyGrid + " --out " + out("c"));
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(count(second.out, "complete, skipped"), 4u) << second.out;
+  EXPECT_EQ(count(second.out, ": done in "), 0u) << second.out;
+  const auto after = folder_snapshot(dir_ / "c");
+  ASSERT_EQ(after.size(), before.size());
+  for (const auto& [name, state] : before) {
+    EXPECT_EQ(after.at(name).content, state.content) << name;
+    EXPECT_EQ(after.at(name).modified, state.modified) << name << " was rewritten";
+  }
+}
+
+TEST_F(CampaignBinary, PartialRunIsRedoneAndEndsIdentical) {
+  ASSERT_EQ(run(kTinyGrid + " --out " + out("c")).exit_code, 0);
+  const auto reference = folder_contents(dir_ / "c", ".csv");
+  const fs::path broken = dir_ / "c" / "redarm" / "serene" / "seed_2";
+  fs::remove(broken / "summary.json");
+  fs::remove(broken / "reward_archive.csv");
+  write_file("c/redarm/serene/seed_2/metrics.csv.tmp-99999", "half a file");
+  std::ofstream(broken / "metrics.csv") << "evaluations\n1000\n";  // an earlier, shorter curve
+
+  const Result again = run(kTinyGrid + " --out " + out("c"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(count(again.out, "complete, skipped"), 3u) << again.out;
+  EXPECT_NE(again.out.find("redarm serene seed 2: restarted, done in "), std::string::npos) << again.out;
+  EXPECT_EQ(folder_contents(dir_ / "c", ".csv"), reference);
+  EXPECT_TRUE(fs::exists(broken / "summary.json"));
+  EXPECT_FALSE(fs::exists(broken / "metrics.csv.tmp-99999"));
+}
+
+TEST_F(CampaignBinary, RunsSideBySideAndOneAtATimeGiveIdenticalFolders) {
+  ASSERT_EQ(run(kTinyGrid + " --parallel runs --threads 2 --out " + out("side")).exit_code, 0);
+  ASSERT_EQ(run(kTinyGrid + " --parallel evaluations --threads 2 --out " + out("sequential")).exit_code, 0);
+  const auto side = folder_contents(dir_ / "side", ".csv");
+  EXPECT_EQ(side.size(), 12u);  // SERENE: metrics, 2 archives, emitters; NS: metrics, archive; x 2 seeds
+  EXPECT_EQ(side, folder_contents(dir_ / "sequential", ".csv"));
+}
+
+TEST_F(CampaignBinary, RecordedGridIsEnforcedAndExtendedOnlyOnRequest) {
+  const std::string one_seed = "--tasks redarm --algos ns --seeds 1 --budget 1000 --out " + out("c");
+  ASSERT_EQ(run(one_seed).exit_code, 0);
+  const std::string two_seeds = "--tasks redarm --algos ns --seeds 1-2 --budget 1000 --out " + out("c");
+  expect_error(two_seeds, "pass --extend");
+  expect_error("--tasks redarm --algos ns --seeds 1 --budget 1500 --out " + out("c"), "budget of 1000");
+  expect_error(one_seed + " -- --sigma 0.1", "run flags");
+  EXPECT_FALSE(fs::exists(dir_ / "c" / "redarm" / "ns" / "seed_2"));
+
+  const Result extended = run(two_seeds + " --extend");
+  ASSERT_EQ(extended.exit_code, 0) << extended.err;
+  EXPECT_NE(extended.out.find("ns seed 1: complete, skipped"), std::string::npos) << extended.out;
+  EXPECT_NE(extended.out.find("ns seed 2: done in"), std::string::npos) << extended.out;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "c" / "campaign.json"))["seeds"], nlohmann::json::parse("[1, 2]"));
+  // The extended grid is now the recorded one.
+  EXPECT_EQ(run(two_seeds).exit_code, 0);
+}
+
+TEST_F(CampaignBinary, FailedRunStopsTheCampaignWithItsError) {
+  const Result result = run("--tasks redarm --algos ns --seeds 1-3 --budget 1000 --threads 1 --out " + out("c") +
+                            " -- --no-such-flag");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("serene_redarm: error: "), std::string::npos) << result.err;
+  EXPECT_NE(result.out.find("[1/3] redarm ns seed 1: failed (exit 2)"), std::string::npos) << result.out;
+  EXPECT_EQ(count(result.out, "failed"), 1u) << "no run starts after a failure: " << result.out;
+}
+
+TEST_F(CampaignBinary, InterruptedCampaignResumesToTheSameResults) {
+  const std::string grid = "--tasks redarm --algos ns,rnd --seeds 1-2 --budget 4000 --threads 2";
+  ASSERT_EQ(run(grid + " --out " + out("reference")).exit_code, 0);
+
+  const std::string folder = out("c");
+  std::vector<std::string> words = {SERENE_CAMPAIGN_BINARY, "--tasks", "redarm", "--algos", "ns,rnd", "--seeds",
+                                    "1-2", "--budget", "4000", "--threads", "2", "--out", folder};
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir_ / "interrupt.err").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  // Interrupt once the first run is complete, with the others still to do.
+  const fs::path first = fs::path(folder) / "redarm" / "ns" / "seed_1" / "summary.json";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(first) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_NE(slurp(dir_ / "interrupt.err").find("interrupted; run the same command again to resume"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(fs::path(folder) / "redarm" / "rnd" / "seed_2" / "summary.json"));
+
+  const Result resumed = run(grid + " --out " + folder);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("redarm ns seed 1: complete, skipped"), std::string::npos) << resumed.out;
+  EXPECT_EQ(folder_contents(folder, ".csv"), folder_contents(dir_ / "reference", ".csv"));
+}
+
+TEST_F(CampaignBinary, QuietTaskRunPrintsNothing) {
+  // The campaign runs tasks with --quiet so that runs side by side do not mix their lines.
+  const std::string run_rnd = std::string(SERENE_REDARM_BINARY) + " --algo rnd --budget 200 --threads 1 --out ";
+  ASSERT_EQ(std::system((run_rnd + out("loud") + " > " + out("loud.txt") + " 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((run_rnd + out("quiet") + " --quiet > " + out("quiet.txt") + " 2>&1").c_str()), 0);
+  EXPECT_NE(slurp(dir_ / "loud.txt"), "");
+  EXPECT_EQ(slurp(dir_ / "quiet.txt"), "");
+  EXPECT_EQ(slurp(dir_ / "quiet" / "metrics.csv"), slurp(dir_ / "loud" / "metrics.csv"));
+}
+
+}  // namespace
+}  // namespace serene
