@@ -11,3 +11,8 @@ target_link_libraries(serene_bench PRIVATE serene_task_curling serene_task_hardm
 if(mujoco_FOUND)
   target_link_libraries(serene_bench PRIVATE serene_task_antmaze)
 endif()
+
+# The Curling agreement study (README.md, Curling): SoA against Box2D.
+add_executable(curling_agreement curling_agreement.cpp)
+target_link_libraries(curling_agreement PRIVATE serene_task_curling serene_algorithms)
+target_compile_definitions(curling_agreement PRIVATE SERENE_CURLING_GOLDEN="${PROJECT_SOURCE_DIR}/tests/data/curling_golden.csv")

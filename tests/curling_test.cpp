@@ -17,6 +17,7 @@ using serene::testing::read_golden;
 TEST(CurlingBox2dGolden, FinalBallPositionsAndRewards) {
   const auto golden = read_golden("curling_golden.csv");
   CurlingSettings settings;
+  settings.backend = Backend::box2d;
   settings.threads = 2;
   CurlingEvaluator evaluator(settings);
   Evaluations out;
@@ -67,6 +68,7 @@ TEST(CurlingBox2d, AReusedWorldGivesTheSameEpisodes) {
   for (std::size_t g = 0; g < genomes.rows() * genomes.genome_size(); ++g) genomes.data()[g] = 2 * random.normal();
   for (std::size_t g = 0; g < genomes.genome_size(); ++g) genomes.row(8)[g] = genomes.row(1)[g];
   CurlingSettings settings;
+  settings.backend = Backend::box2d;
   settings.episode_steps = 200;
   CurlingEvaluator evaluator(settings);
   Evaluations first, second;

@@ -106,4 +106,16 @@ void Box2dTable::step(const double* actions) {
   world_->ClearForces();
 }
 
+void Box2dTable::ball_velocity(double* velocity) const {
+  velocity[0] = ball_->GetLinearVelocity().x;
+  velocity[1] = ball_->GetLinearVelocity().y;
+  velocity[2] = ball_->GetAngularVelocity();
+}
+
+void Box2dTable::place_ball(double x, double y, double vx, double vy) {
+  ball_->SetTransform(b2Vec2(static_cast<float>(x + kTableCentre), static_cast<float>(y + kTableCentre)), 0.0f);
+  ball_->SetLinearVelocity(b2Vec2(static_cast<float>(vx), static_cast<float>(vy)));
+  ball_->SetAngularVelocity(0.0f);
+}
+
 }  // namespace serene::curling

@@ -25,6 +25,11 @@ class Box2dTable {
   // One env step: motor speeds from the two actions, one world step.
   void step(const double* actions);
 
+  // Scenario hooks (tests, agreement study): the ball's velocity [vx, vy,
+  // spin], and placing it at a table-frame position with a velocity.
+  void ball_velocity(double* velocity) const;
+  void place_ball(double x, double y, double vx, double vy);
+
  private:
   void create_dynamic_bodies();
 

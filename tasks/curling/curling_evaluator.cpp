@@ -6,20 +6,41 @@
 #include "engine/parallel.hpp"
 #include "engine/reward_areas.hpp"
 #include "tasks/curling/box2d_table.hpp"
+#include "tasks/curling/soa_table.hpp"
 
 namespace serene::curling {
 
 namespace {
-// Episodes a thread takes at a time.
-constexpr std::size_t kSliceSize = 4;
+// Episodes a thread takes at a time. Box2D keeps one world per episode of a
+// slice; the SoA tables of a slice share one structure of arrays.
+constexpr std::size_t kBox2dSliceSize = 4;
+constexpr std::size_t kSoaSliceSize = 8;
 }  // namespace
 
+// A slice of Box2D worlds behind the SoA table's interface.
+class Box2dSlice {
+ public:
+  explicit Box2dSlice(std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) tables_.push_back(std::make_unique<Box2dTable>());
+  }
+  std::size_t size() const { return tables_.size(); }
+  void reset() {
+    for (auto& table : tables_) table->reset();
+  }
+  void observe(std::size_t i, double* observation) const { tables_[i]->observe(observation); }
+  void step(std::size_t i, const double* actions) { tables_[i]->step(actions); }
+
+ private:
+  std::vector<std::unique_ptr<Box2dTable>> tables_;
+};
+
 Backend parse_backend(const std::string& name) {
+  if (name == "soa") return Backend::soa;
   if (name == "box2d") return Backend::box2d;
-  throw std::invalid_argument("unknown curling backend '" + name + "' (expected box2d)");
+  throw std::invalid_argument("unknown curling backend '" + name + "' (expected soa or box2d)");
 }
 
-const char* backend_name(Backend) { return "box2d"; }
+const char* backend_name(Backend backend) { return backend == Backend::soa ? "soa" : "box2d"; }
 
 CurlingEvaluator::CurlingEvaluator(const CurlingSettings& settings) : settings_(settings), controller_(kNetwork) {
   if (settings.episode_steps < 1) throw std::invalid_argument("episode steps must be positive");
@@ -36,32 +57,57 @@ void CurlingEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
     throw std::invalid_argument("curling genomes need " + std::to_string(problem_.genome_size) + " genes, got " +
                                 std::to_string(genomes.genome_size()));
   out.resize(genomes.rows(), 0);
-  const std::size_t slices = (genomes.rows() + kSliceSize - 1) / kSliceSize;
-  while (tables_.size() < slices) tables_.push_back(std::make_unique<Box2dTable>());
-  parallel_for_tiles(genomes.rows(), kSliceSize, settings_.threads,
-                     [&](std::size_t begin, std::size_t end) { run_box2d_slice(genomes, begin, end, out); });
+  const bool soa = settings_.backend == Backend::soa;
+  const std::size_t slice_size = soa ? kSoaSliceSize : kBox2dSliceSize;
+  const std::size_t slices = (genomes.rows() + slice_size - 1) / slice_size;
+  // Each slice gets its own tables (the last one may be short), built before
+  // the threads start.
+  for (std::size_t s = 0; s < slices; ++s) {
+    const std::size_t count = std::min(slice_size, genomes.rows() - s * slice_size);
+    if (soa) {
+      if (soa_slices_.size() <= s) soa_slices_.resize(s + 1);
+      if (!soa_slices_[s] || soa_slices_[s]->size() != count) soa_slices_[s] = std::make_unique<SoaTable>(count);
+    } else {
+      if (box2d_slices_.size() <= s) box2d_slices_.resize(s + 1);
+      if (!box2d_slices_[s] || box2d_slices_[s]->size() != count)
+        box2d_slices_[s] = std::make_unique<Box2dSlice>(count);
+    }
+  }
+  parallel_for_tiles(genomes.rows(), slice_size, settings_.threads, [&](std::size_t begin, std::size_t) {
+    if (soa)
+      run_slice(*soa_slices_[begin / slice_size], genomes, begin, out);
+    else
+      run_slice(*box2d_slices_[begin / slice_size], genomes, begin, out);
+  });
 }
 
-void CurlingEvaluator::run_box2d_slice(const GenomeMatrix& genomes, std::size_t begin, std::size_t end,
-                                       Evaluations& out) {
-  Box2dTable& table = *tables_[begin / kSliceSize];
+template <class Tables>
+void CurlingEvaluator::run_slice(Tables& tables, const GenomeMatrix& genomes, std::size_t begin,
+                                 Evaluations& out) const {
+  const std::size_t count = tables.size();
   std::vector<double> scratch(controller_.scratch_size());
-  double observation[kObservationSize], actions[2];
-  for (std::size_t i = begin; i < end; ++i) {
-    table.reset();
-    table.observe(observation);
-    for (int step = 0; step < settings_.episode_steps; ++step) {
-      controller_.forward(genomes.row(i), observation, actions, scratch.data());
-      table.step(actions);
-      table.observe(observation);
+  std::vector<double> observations(count * kObservationSize);
+  double actions[2];
+  tables.reset();
+  for (std::size_t i = 0; i < count; ++i) tables.observe(i, &observations[i * kObservationSize]);
+  for (int step = 0; step < settings_.episode_steps; ++step)
+    for (std::size_t i = 0; i < count; ++i) {
+      double* observation = &observations[i * kObservationSize];
+      controller_.forward(genomes.row(begin + i), observation, actions, scratch.data());
+      tables.step(i, actions);
+      tables.observe(i, observation);
     }
-    if (!std::isfinite(observation[0]) || !std::isfinite(observation[1]))
-      throw std::runtime_error("curling: non-finite ball position for genome " + std::to_string(i));
-    out.bd[2 * i] = observation[0];
-    out.bd[2 * i + 1] = observation[1];
+  for (std::size_t i = 0; i < count; ++i) {
+    const double* observation = &observations[i * kObservationSize];
+    for (int k = 0; k < kObservationSize; ++k)
+      if (!std::isfinite(observation[k]))
+        throw std::runtime_error("curling: non-finite simulation state for genome " + std::to_string(begin + i));
+    const std::size_t row = begin + i;
+    out.bd[2 * row] = observation[0];
+    out.bd[2 * row + 1] = observation[1];
     const RewardOutcome outcome = score_point(kRewardAreas, observation[0], observation[1]);
-    out.reward[i] = outcome.reward;
-    out.area[i] = outcome.area;
+    out.reward[row] = outcome.reward;
+    out.area[row] = outcome.area;
   }
 }
 

@@ -10,15 +10,17 @@
 
 namespace serene::curling {
 
-class Box2dTable;
+class Box2dSlice;
+class SoaTable;
 
-enum class Backend { box2d };
+// soa: the hand-written lockstep physics (the default); box2d: the reference.
+enum class Backend { soa, box2d };
 Backend parse_backend(const std::string& name);  // throws std::invalid_argument
 const char* backend_name(Backend backend);
 
 struct CurlingSettings {
   int episode_steps = kEpisodeSteps;
-  Backend backend = Backend::box2d;
+  Backend backend = Backend::soa;
   int threads = 1;
 };
 
@@ -31,13 +33,16 @@ class CurlingEvaluator : public BatchEvaluator {
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override;
 
  private:
-  void run_box2d_slice(const GenomeMatrix& genomes, std::size_t begin, std::size_t end, Evaluations& out);
+  // The episode loop of both backends: a slice's tables stepped in lockstep.
+  template <class Tables>
+  void run_slice(Tables& tables, const GenomeMatrix& genomes, std::size_t begin, Evaluations& out) const;
 
   CurlingSettings settings_;
   Controller controller_;
   ProblemInfo problem_;
-  // One Box2D world per slice of the batch, reused across episodes and batches.
-  std::vector<std::unique_ptr<Box2dTable>> tables_;
+  // One set of tables per slice of the batch, reused across batches.
+  std::vector<std::unique_ptr<Box2dSlice>> box2d_slices_;
+  std::vector<std::unique_ptr<SoaTable>> soa_slices_;
 };
 
 }  // namespace serene::curling

@@ -4,13 +4,13 @@
 
 int main(int argc, char** argv) {
   using namespace serene;
-  std::string backend = "box2d";
+  std::string backend = "soa";
   TaskBinding task;
   task.name = "curling";
   task.default_episode_steps = curling::kEpisodeSteps;
   task.add_options = [&](CLI::App& app) {
-    app.add_option("--backend", backend, "Physics: box2d (Box2D 2.4.1, the original setup)")
-        ->check(CLI::IsMember({"box2d"}))
+    app.add_option("--backend", backend, "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)")
+        ->check(CLI::IsMember({"soa", "box2d"}))
         ->capture_default_str();
   };
   task.describe = [&] {

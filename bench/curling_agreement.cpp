@@ -1,0 +1,126 @@
+// curling_agreement: the SoA backend against Box2D on what the experiment
+// sees, the final ball positions of a set of genomes (the study behind the
+// agreement table of README.md, Curling).
+//   curling_agreement [--random N] [--seed S] [--threads T] [--golden FILE]
+// evaluates the golden genomes, N random N(0, 1) genomes and N random
+// N(0, 2.5^2) genomes (clipped to [-5, 5]) on both backends and prints one
+// Markdown row per set and backend, then how far apart the two backends put
+// the same genome's ball.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "algorithms/genome_ops.hpp"
+#include "engine/random.hpp"
+#include "tasks/curling/curling_evaluator.hpp"
+#include "tasks/curling/outcome_statistics.hpp"
+
+namespace {
+
+using namespace serene;
+using namespace serene::curling;
+
+// The g0..g93 columns of a golden file.
+GenomeMatrix read_golden_genomes(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line, cell;
+  std::getline(in, line);
+  std::size_t first_gene = 0;
+  {
+    std::istringstream header(line);
+    for (std::size_t c = 0; std::getline(header, cell, ','); ++c)
+      if (cell == "g0") first_gene = c;
+  }
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    rows.emplace_back();
+    for (std::size_t c = 0; std::getline(row, cell, ','); ++c)
+      if (c >= first_gene) rows.back().push_back(std::stod(cell));
+  }
+  GenomeMatrix genomes(rows.size(), kNetwork.genome_size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].size() != genomes.genome_size()) throw std::runtime_error(path + ": wrong number of genes");
+    for (std::size_t g = 0; g < rows[r].size(); ++g) genomes.row(r)[g] = rows[r][g];
+  }
+  return genomes;
+}
+
+void report(const char* set, const GenomeMatrix& genomes, int threads) {
+  Evaluations outcomes[2];
+  double seconds[2];
+  const Backend backends[2] = {Backend::box2d, Backend::soa};
+  ProblemInfo problem;
+  for (int b = 0; b < 2; ++b) {
+    CurlingSettings settings;
+    settings.backend = backends[b];
+    settings.threads = threads;
+    CurlingEvaluator evaluator(settings);
+    problem = evaluator.problem();
+    const auto begin = std::chrono::steady_clock::now();
+    evaluator.evaluate(genomes, outcomes[b]);
+    seconds[b] = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  }
+  std::size_t same_cell = 0, close = 0;
+  const double cell = (kBdUpper - kBdLower) / 50;
+  for (std::size_t i = 0; i < genomes.rows(); ++i) {
+    const double dx = outcomes[0].bd[2 * i] - outcomes[1].bd[2 * i], dy = outcomes[0].bd[2 * i + 1] - outcomes[1].bd[2 * i + 1];
+    close += std::hypot(dx, dy) < 0.1;
+    same_cell += std::floor((outcomes[0].bd[2 * i] - kBdLower) / cell) == std::floor((outcomes[1].bd[2 * i] - kBdLower) / cell) &&
+                 std::floor((outcomes[0].bd[2 * i + 1] - kBdLower) / cell) == std::floor((outcomes[1].bd[2 * i + 1] - kBdLower) / cell);
+  }
+  for (int b = 0; b < 2; ++b) {
+    const OutcomeStatistics s = outcome_statistics(outcomes[b], problem);
+    std::printf("| %s | %zu | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.1f |\n", set, s.episodes, backend_name(backends[b]),
+                s.rewarded_share[0], s.rewarded_share[1], s.coverage, s.untouched_share, s.wall_share,
+                genomes.rows() / seconds[b]);
+  }
+  std::printf("| %s | | both | shared cells %.3f | | same cell %.3f | within 0.1 %.3f | | |\n", set,
+              shared_cells(outcomes[0], outcomes[1], problem), double(same_cell) / genomes.rows(),
+              double(close) / genomes.rows());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t random_count = 2000;
+  unsigned seed = 2021;
+  int threads = 2;
+  std::string golden = SERENE_CURLING_GOLDEN;
+  for (int a = 1; a + 1 < argc; a += 2) {
+    const std::string flag = argv[a];
+    if (flag == "--random") random_count = std::strtoul(argv[a + 1], nullptr, 10);
+    else if (flag == "--seed") seed = static_cast<unsigned>(std::strtoul(argv[a + 1], nullptr, 10));
+    else if (flag == "--threads") threads = std::atoi(argv[a + 1]);
+    else if (flag == "--golden") golden = argv[a + 1];
+    else {
+      std::fprintf(stderr, "curling_agreement: error: unknown flag %s\n", argv[a]);
+      return 2;
+    }
+  }
+  try {
+    std::printf("| genomes | count | backend | rewarded area 0 | rewarded area 1 | coverage | untouched | against a wall | episodes/s |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    report("golden", read_golden_genomes(golden), threads);
+    Random random(seed);
+    GenomeMatrix genomes(random_count, kNetwork.genome_size());
+    for (std::size_t i = 0; i < random_count; ++i) sample_genome(random, genomes.row(i), genomes.genome_size());
+    report("random N(0,1)", genomes, threads);
+    // Wider genomes, the golden protocol's sigma = 2.5 draws: bang-bang
+    // controllers that reach the reward areas more often.
+    for (std::size_t g = 0; g < random_count * genomes.genome_size(); ++g)
+      genomes.data()[g] = std::clamp(2.5 * random.normal(), -kGeneLimit, kGeneLimit);
+    report("random N(0,2.5^2)", genomes, threads);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "curling_agreement: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

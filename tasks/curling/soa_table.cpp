@@ -1,0 +1,792 @@
+#include "tasks/curling/soa_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tasks/curling/curling_spec.hpp"
+
+namespace serene::curling {
+
+namespace {
+
+// Box2D 2.4.1's tuning (b2_common.h), the parts that shape the outcome.
+constexpr double kSlop = 0.005;                       // b2_linearSlop
+constexpr double kSkin = 2 * kSlop;                   // b2_polygonRadius: every box is this much larger
+constexpr double kBaumgarte = 0.2;                    // b2_baumgarte
+constexpr double kMaxCorrection = 0.2;                // b2_maxLinearCorrection
+constexpr double kRestitutionThreshold = 1.0;         // b2_velocityThreshold, m/s of approach
+constexpr double kAngularSlop = 2.0 / 180.0 * M_PI;   // b2_angularSlop
+constexpr double kMaxAngularCorrection = 8.0 / 180.0 * M_PI;
+// b2TimeOfImpact stops a bullet where the cores are total radius - 3 slops
+// apart, within a quarter slop.
+constexpr double kImpactSeparation = -3 * kSlop;
+constexpr double kImpactTolerance = 0.25 * kSlop;
+// Joint space removes the joints' own rows, which is what needed Box2D's
+// 100 iterations. 20 converge the motors (Gauss-Seidel on the 2x2 mass
+// matrix contracts by about 0.4 an iteration) and the contacts of the
+// single-contact tests; 10 move the coverage of README's agreement study
+// twice as far off Box2D's as 20 (17 % against 8 %, 400 genomes).
+constexpr int kSolverIterations = 20;
+constexpr int kImpactIterations = 10;
+// An iteration whose largest impulse change is below this (N s; the ball's
+// momentum at 1.4 mm/s) ends the solve: resting and pinched contacts start
+// from last step's impulses and stop after one or two iterations.
+constexpr double kConverged = 1e-4;
+constexpr int kMaxPositionIterations = 8;
+constexpr int kMaxImpactsPerStep = 4;
+constexpr int kMaxAdvancementSteps = 30;
+// A link 1 corner moves at most 1.951 |dq0| + 0.902 |dq1| < 2.9 m/s at motor
+// speeds, 0.048 m a step: wall contacts within this distance are speculative.
+constexpr double kLinkSpeculativeMargin = 0.06;
+
+const double kStep = kTimeStep;
+constexpr double kBallR = kBallRadius;
+constexpr double kHalfWidth = kLinkHalfWidth;
+constexpr double kBaseX = kTableCentre, kBaseY = 0.0;  // joint 0, the bottom wall's centre
+constexpr double kJointSpacing = kJoint1Y;             // joint 0 to joint 1 along link 0
+const double kLink0Centre = kLink0CentreY;             // along link 0 from joint 0
+const double kLink1Centre = static_cast<double>(kLink1CentreY) - kJoint1Y;  // along link 1 from joint 1
+constexpr double kLinkLength = 2.0 * kLinkHalfLength;
+// Axial extent of each link's core box, from its joint.
+const double kAxialLow[2] = {kLink0Centre - kLinkHalfLength, kLink1Centre - kLinkHalfLength};
+const double kAxialHigh[2] = {kLink0Centre + kLinkHalfLength, kLink1Centre + kLinkHalfLength};
+
+const double kBallMass = kBallDensity * kBox2dPi * kBallR * kBallR;
+const double kBallInertia = 0.5 * kBallMass * kBallR * kBallR;
+const double kLinkMass[2] = {kLink0Density * 2 * kLinkHalfWidth * kLinkLength,
+                             kLink1Density * 2 * kLinkHalfWidth * kLinkLength};
+// Box2D's box inertia about its centre (the skin adds no mass).
+const double kLinkInertia[2] = {
+    kLinkMass[0] * (4.0 * kHalfWidth * kHalfWidth + kLinkLength * kLinkLength) / 12,
+    kLinkMass[1] * (4.0 * kHalfWidth * kHalfWidth + kLinkLength * kLinkLength) / 12};
+// Farthest core point of link 1 from joint 1, of link k from joint 0: bounds on how far a
+// point moves per radian, for the time-of-impact search.
+const double kLink1Reach = std::hypot(kAxialHigh[1], kHalfWidth);
+const double kReachFromBase[2] = {std::hypot(kAxialHigh[0], kHalfWidth), kJointSpacing + kLink1Reach};
+
+// Box2D mixes friction as sqrt(f1 f2) and restitution as max(r1, r2).
+const double kBallLinkFriction = std::sqrt(double{kBallFriction} * kLinkFriction);
+const double kBallWallFriction = std::sqrt(double{kBallFriction} * kWallFriction);
+const double kLinkWallFriction = std::sqrt(double{kLinkFriction} * kWallFriction);
+constexpr double kBallContactRestitution = kBallRestitution;  // max(ball 0.9, link or wall 0)
+
+// The walls' inner faces as half-planes n.p >= offset (left, right, bottom, top).
+struct Wall {
+  double nx, ny, offset;
+};
+constexpr double kFaceLow = kWallHalfThickness, kFaceHigh = kTableSize - kWallHalfThickness;
+constexpr Wall kWalls[4] = {{1, 0, kFaceLow}, {-1, 0, -kFaceHigh}, {0, 1, kFaceLow}, {0, -1, -kFaceHigh}};
+// Link 1 can reach the left, right and bottom walls; link 0 reaches none but
+// the bottom one, which its joint keeps it from colliding with.
+constexpr int kLinkWalls = 3;
+
+// Warm-start slots (see SoaTable::kSlots).
+constexpr int kMotorSlot = 0, kLimitSlot = 2, kBallWallSlot = 6, kBallLinkSlot = 10, kCornerSlot = 12;
+
+double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+// Plain sqrt: no overflow to guard against here, and hypot is several times slower.
+double length(double x, double y) { return std::sqrt(x * x + y * y); }
+
+// Joint-space mass matrix of the two links, symmetric, and its inverse.
+struct ArmMass {
+  double m00, m01, m11;
+  double i00, i01, i11;
+};
+
+ArmMass arm_mass(double q1) {
+  const double c = std::cos(q1);
+  const double m1 = kLinkMass[1], a1 = kLink1Centre, l = kJointSpacing;
+  ArmMass m;
+  m.m11 = kLinkInertia[1] + m1 * a1 * a1;
+  m.m01 = m.m11 + m1 * l * a1 * c;
+  m.m00 = kLinkInertia[0] + kLinkMass[0] * kLink0Centre * kLink0Centre + m.m11 + m1 * l * l + 2 * m1 * l * a1 * c;
+  const double det = m.m00 * m.m11 - m.m01 * m.m01;
+  m.i00 = m.m11 / det;
+  m.i01 = -m.m01 / det;
+  m.i11 = m.m00 / det;
+  return m;
+}
+
+// Where the links are: their unit axes (angle 0 points along +y) and joint 1.
+struct ArmPose {
+  double ux[2], uy[2];
+  double jx, jy;
+};
+
+ArmPose arm_pose(double q0, double q1) {
+  ArmPose pose;
+  pose.ux[0] = -std::sin(q0);
+  pose.uy[0] = std::cos(q0);
+  pose.ux[1] = -std::sin(q0 + q1);
+  pose.uy[1] = std::cos(q0 + q1);
+  pose.jx = kBaseX + kJointSpacing * pose.ux[0];
+  pose.jy = kBaseY + kJointSpacing * pose.uy[0];
+  return pose;
+}
+
+double joint_x(const ArmPose& pose, int link) { return link == 0 ? kBaseX : pose.jx; }
+double joint_y(const ArmPose& pose, int link) { return link == 0 ? kBaseY : pose.jy; }
+
+// Generalised Jacobian of a link point's velocity along (dx, dy): the point's
+// velocity is dq0 x (p - joint 0) + dq1 x (p - joint 1) on link 1.
+void point_jacobian(const ArmPose& pose, int link, double px, double py, double dx, double dy, double* jq) {
+  jq[0] = cross(px - kBaseX, py - kBaseY, dx, dy);
+  jq[1] = link == 1 ? cross(px - pose.jx, py - pose.jy, dx, dy) : 0.0;
+}
+
+// A contact between the skinned surfaces: separation, unit normal (towards
+// the ball, or into the table for a wall), and the point the solver acts at.
+struct Contact {
+  double s, nx, ny, px, py;
+};
+
+// The ball against link k's core box, as b2CollidePolygonAndCircle sees it.
+Contact ball_link_contact(const ArmPose& pose, int link, double bx, double by) {
+  const double ux = pose.ux[link], uy = pose.uy[link];
+  const double dx = bx - joint_x(pose, link), dy = by - joint_y(pose, link);
+  const double a = dx * ux + dy * uy, l = dx * uy - dy * ux;  // along u, along w = (uy, -ux)
+  const double lo = kAxialLow[link], hi = kAxialHigh[link];
+  double na, nl, distance;
+  if (a >= lo && a <= hi && std::abs(l) <= kHalfWidth) {
+    // Centre inside the core: out through the face of least penetration.
+    distance = l - kHalfWidth, na = 0, nl = 1;
+    if (-l - kHalfWidth > distance) distance = -l - kHalfWidth, na = 0, nl = -1;
+    if (a - hi > distance) distance = a - hi, na = 1, nl = 0;
+    if (lo - a > distance) distance = lo - a, na = -1, nl = 0;
+  } else {
+    const double ea = a - std::clamp(a, lo, hi), el = l - std::clamp(l, -kHalfWidth, kHalfWidth);
+    distance = length(ea, el);
+    na = ea / distance;
+    nl = el / distance;
+  }
+  Contact c;
+  c.s = distance - (kBallR + kSkin);
+  c.nx = na * ux + nl * uy;
+  c.ny = na * uy - nl * ux;
+  c.px = bx - c.nx * (kBallR + 0.5 * c.s);
+  c.py = by - c.ny * (kBallR + 0.5 * c.s);
+  return c;
+}
+
+Contact ball_wall_contact(int wall, double bx, double by) {
+  const Wall& w = kWalls[wall];
+  Contact c;
+  c.s = w.nx * bx + w.ny * by - w.offset - (kBallR + kSkin);
+  c.nx = w.nx;
+  c.ny = w.ny;
+  c.px = bx - w.nx * (kBallR + 0.5 * c.s);
+  c.py = by - w.ny * (kBallR + 0.5 * c.s);
+  return c;
+}
+
+// Corner k (0..3) of link 1's core box against a wall; both skins count.
+Contact corner_wall_contact(const ArmPose& pose, int corner, int wall) {
+  const double a = corner < 2 ? kAxialLow[1] : kAxialHigh[1];
+  const double l = corner % 2 == 0 ? -kHalfWidth : kHalfWidth;
+  Contact c;
+  c.px = pose.jx + a * pose.ux[1] + l * pose.uy[1];
+  c.py = pose.jy + a * pose.uy[1] - l * pose.ux[1];
+  const Wall& w = kWalls[wall];
+  c.s = w.nx * c.px + w.ny * c.py - w.offset - 2 * kSkin;
+  c.nx = w.nx;
+  c.ny = w.ny;
+  return c;
+}
+
+// The velocities a step solves for: joint speeds and the ball.
+struct Velocity {
+  double dq[2];
+  double vx, vy, spin;
+};
+
+// One constraint row of the sequential-impulse solver: J v driven to
+// `target`, the accumulated impulse kept in [lo, hi] (friction rows: within
+// mu times the impulse of the normal row that follows them).
+struct Row {
+  double jq[2];
+  double jb[3];
+  double wq[2];  // M^-1 jq: joint-speed change per unit impulse
+  double wb[3];  // the same for the ball's velocity and spin
+  double mass;
+  double target;
+  double lo, hi;
+  double mu;
+  double impulse;
+  int slot;
+  bool friction;
+};
+
+constexpr int kMaxRows = 2 + 4 + 2 * (4 + 2 + 3 * 4);
+
+struct Solver {
+  Row rows[kMaxRows];
+  int count = 0;
+  const ArmMass* mass = nullptr;
+
+  Row& add(const double* jq, const double* jb, int slot) {
+    Row& r = rows[count++];
+    r.target = r.lo = r.hi = r.mu = r.impulse = 0.0;
+    r.friction = false;
+    r.jq[0] = jq[0];
+    r.jq[1] = jq[1];
+    r.jb[0] = jb[0];
+    r.jb[1] = jb[1];
+    r.jb[2] = jb[2];
+    r.wq[0] = mass->i00 * jq[0] + mass->i01 * jq[1];
+    r.wq[1] = mass->i01 * jq[0] + mass->i11 * jq[1];
+    r.wb[0] = jb[0] / kBallMass;
+    r.wb[1] = jb[1] / kBallMass;
+    r.wb[2] = jb[2] / kBallInertia;
+    const double k = jq[0] * r.wq[0] + jq[1] * r.wq[1] + (jb[0] * jb[0] + jb[1] * jb[1]) / kBallMass +
+                     jb[2] * jb[2] / kBallInertia;
+    r.mass = 1.0 / k;
+    r.slot = slot;
+    return r;
+  }
+
+  static double velocity(const Row& r, const Velocity& v) {
+    return r.jq[0] * v.dq[0] + r.jq[1] * v.dq[1] + r.jb[0] * v.vx + r.jb[1] * v.vy + r.jb[2] * v.spin;
+  }
+  static void apply(const Row& r, double impulse, Velocity& v) {
+    v.dq[0] += r.wq[0] * impulse;
+    v.dq[1] += r.wq[1] * impulse;
+    v.vx += r.wb[0] * impulse;
+    v.vy += r.wb[1] * impulse;
+    v.spin += r.wb[2] * impulse;
+  }
+
+  void solve(Velocity& v) {
+    for (int r = 0; r < count; ++r) apply(rows[r], rows[r].impulse, v);  // warm start
+    for (int iteration = 0; iteration < kSolverIterations; ++iteration) {
+      double largest = 0.0;
+      for (int r = 0; r < count; ++r) {
+        Row& row = rows[r];
+        if (row.friction) row.hi = row.mu * rows[r + 1].impulse, row.lo = -row.hi;
+        const double lambda = -row.mass * (velocity(row, v) - row.target);
+        const double accumulated = std::clamp(row.impulse + lambda, row.lo, row.hi);
+        const double change = accumulated - row.impulse;
+        apply(row, change, v);
+        row.impulse = accumulated;
+        largest = std::max(largest, std::abs(change));
+      }
+      // Resting and pinned contacts start from last step's impulses and
+      // converge at once: stop when no impulse moves any more.
+      if (largest < kConverged) return;
+    }
+  }
+};
+
+// A contact as a friction row then a normal row (Box2D's order). The normal
+// row's target carries restitution or, for a speculative contact, the gap.
+void add_contact(Solver& solver, const double* jq_n, const double* jb_n, const double* jq_t, const double* jb_t,
+                 double mu, double target, int slot, const double* warm) {
+  Row& tangent = solver.add(jq_t, jb_t, slot);
+  tangent.friction = true;
+  tangent.mu = mu;
+  tangent.impulse = warm[2 * slot + 1];
+  Row& normal = solver.add(jq_n, jb_n, slot);
+  normal.lo = 0;
+  normal.hi = HUGE_VAL;
+  normal.target = target;
+  normal.impulse = warm[2 * slot];
+}
+
+double restitution_target(double approach) {
+  return approach < -kRestitutionThreshold ? -kBallContactRestitution * approach : 0.0;
+}
+
+// The ball's contact row with a link or a wall along direction (dx, dy) at
+// the contact point: ball velocity minus the link point's.
+void ball_rows(const ArmPose& pose, int link, const Contact& c, double bx, double by, double dx, double dy,
+               double* jq, double* jb) {
+  if (link >= 0) {
+    point_jacobian(pose, link, c.px, c.py, dx, dy, jq);
+    jq[0] = -jq[0];
+    jq[1] = -jq[1];
+  } else {
+    jq[0] = jq[1] = 0;
+  }
+  jb[0] = dx;
+  jb[1] = dy;
+  jb[2] = cross(c.px - bx, c.py - by, dx, dy);
+}
+
+// A free rigid body for the impact: a link cut from its joints, or a wall.
+struct FreeBody {
+  double inv_mass = 0, inv_inertia = 0;
+  double cx = 0, cy = 0, vx = 0, vy = 0, w = 0;
+};
+
+// A contact of Box2D's time-of-impact sub-step: the struck pair, or the
+// ball against a wall it touches, which the sub-step solves along.
+struct ImpactContact {
+  Contact c;
+  double mu = 0;
+  bool with_body = false;  // against the free body, else against a wall
+};
+
+// Box2D's time-of-impact sub-step for the ball against one free body (a
+// link cut from its joints; none for a wall) and the walls the ball touches:
+// friction and normal rows, restitution above the threshold, no joints.
+// Returns the body's change of angular velocity.
+double resolve_impact(const ImpactContact* contacts, int count, FreeBody body, double bx, double by, double& vx,
+                      double& vy, double& spin) {
+  struct Pair {
+    double nx, ny, tx, ty, rbx, rby, rkx, rky, mass_n, mass_t, target, mu, pn = 0, pt = 0;
+    bool with_body;
+  } pairs[5];
+  auto relative = [&](const Pair& p, double dx, double dy) {
+    double v = dx * (vx - spin * p.rby) + dy * (vy + spin * p.rbx);
+    if (p.with_body) v -= dx * (body.vx - body.w * p.rky) + dy * (body.vy + body.w * p.rkx);
+    return v;
+  };
+  for (int k = 0; k < count; ++k) {
+    const Contact& c = contacts[k].c;
+    Pair& p = pairs[k];
+    p.with_body = contacts[k].with_body;
+    p.mu = contacts[k].mu;
+    p.nx = c.nx, p.ny = c.ny, p.tx = -c.ny, p.ty = c.nx;
+    p.rbx = c.px - bx, p.rby = c.py - by, p.rkx = c.px - body.cx, p.rky = c.py - body.cy;
+    const double im = p.with_body ? body.inv_mass : 0.0, ii = p.with_body ? body.inv_inertia : 0.0;
+    const double rn_b = cross(p.rbx, p.rby, p.nx, p.ny), rt_b = cross(p.rbx, p.rby, p.tx, p.ty);
+    const double rn_k = cross(p.rkx, p.rky, p.nx, p.ny), rt_k = cross(p.rkx, p.rky, p.tx, p.ty);
+    p.mass_n = 1.0 / (1.0 / kBallMass + rn_b * rn_b / kBallInertia + im + ii * rn_k * rn_k);
+    p.mass_t = 1.0 / (1.0 / kBallMass + rt_b * rt_b / kBallInertia + im + ii * rt_k * rt_k);
+    p.target = restitution_target(relative(p, p.nx, p.ny));
+  }
+  const double w0 = body.w;
+  auto apply = [&](const Pair& p, double px, double py) {
+    vx += px / kBallMass;
+    vy += py / kBallMass;
+    spin += cross(p.rbx, p.rby, px, py) / kBallInertia;
+    if (!p.with_body) return;
+    body.vx -= px * body.inv_mass;
+    body.vy -= py * body.inv_mass;
+    body.w -= cross(p.rkx, p.rky, px, py) * body.inv_inertia;
+  };
+  for (int iteration = 0; iteration < kImpactIterations; ++iteration)
+    for (int k = 0; k < count; ++k) {
+      Pair& p = pairs[k];
+      const double t = std::clamp(p.pt - p.mass_t * relative(p, p.tx, p.ty), -p.mu * p.pn, p.mu * p.pn);
+      apply(p, (t - p.pt) * p.tx, (t - p.pt) * p.ty);
+      p.pt = t;
+      const double n = std::max(0.0, p.pn - p.mass_n * (relative(p, p.nx, p.ny) - p.target));
+      apply(p, (n - p.pn) * p.nx, (n - p.pn) * p.ny);
+      p.pn = n;
+    }
+  return body.w - w0;
+}
+
+struct Limits {
+  double lower, upper;
+};
+const Limits kLimits[2] = {{-kJoint0Limit, kJoint0Limit}, {-kJoint1Limit, kJoint1Limit}};
+
+// The whole state of one table during a step.
+struct Table {
+  double q[2];
+  Velocity v;
+  double bx, by;
+};
+
+// Box2D's position iterations: push the contacts that were touching at the
+// start of the step (bit `slot` of `manifolds`; Box2D corrects only those,
+// a fresh overlap is its time of impact's business) back to one slop of
+// penetration (Baumgarte), joints back inside their limits, until all are
+// within tolerance.
+void correct_positions(Table& t, unsigned manifolds) {
+  auto has = [&](int slot) { return (manifolds >> slot & 1u) != 0; };
+  for (int iteration = 0; iteration < kMaxPositionIterations; ++iteration) {
+    const ArmPose pose = arm_pose(t.q[0], t.q[1]);
+    const ArmMass m = arm_mass(t.q[1]);
+    double deepest = 0.0;
+    bool limits_ok = true;
+    auto push = [&](const Contact& c, const double* jq, double ball_weight) {
+      deepest = std::min(deepest, c.s);
+      const double C = std::clamp(kBaumgarte * (c.s + kSlop), -kMaxCorrection, 0.0);
+      const double wq0 = m.i00 * jq[0] + m.i01 * jq[1], wq1 = m.i01 * jq[0] + m.i11 * jq[1];
+      const double k = jq[0] * wq0 + jq[1] * wq1 + ball_weight / kBallMass;
+      if (C == 0.0 || k == 0.0) return;
+      const double lambda = -C / k;
+      t.q[0] += wq0 * lambda;
+      t.q[1] += wq1 * lambda;
+      t.bx += ball_weight * c.nx * lambda / kBallMass;
+      t.by += ball_weight * c.ny * lambda / kBallMass;
+    };
+    const double none[2] = {0, 0};
+    for (int wall = 0; wall < 4; ++wall) {
+      if (!has(kBallWallSlot + wall)) continue;
+      const Contact c = ball_wall_contact(wall, t.bx, t.by);
+      if (c.s < 0) push(c, none, 1.0);
+    }
+    for (int link = 0; link < 2; ++link) {
+      if (!has(kBallLinkSlot + link)) continue;
+      const Contact c = ball_link_contact(pose, link, t.bx, t.by);
+      if (c.s >= 0) continue;
+      double jq[2];
+      point_jacobian(pose, link, c.px, c.py, c.nx, c.ny, jq);
+      jq[0] = -jq[0];
+      jq[1] = -jq[1];
+      push(c, jq, 1.0);
+    }
+    for (int wall = 0; wall < kLinkWalls; ++wall)
+      for (int corner = 0; corner < 4; ++corner) {
+        if (!has(kCornerSlot + 4 * wall + corner)) continue;
+        const Contact c = corner_wall_contact(pose, corner, wall);
+        if (c.s >= 0) continue;
+        double jq[2];
+        point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq);
+        push(c, jq, 0.0);
+      }
+    for (int k = 0; k < 2; ++k) {
+      double C = 0;
+      if (t.q[k] <= kLimits[k].lower) C = std::clamp(t.q[k] - kLimits[k].lower + kAngularSlop, -kMaxAngularCorrection, 0.0);
+      if (t.q[k] >= kLimits[k].upper) C = std::clamp(t.q[k] - kLimits[k].upper - kAngularSlop, 0.0, kMaxAngularCorrection);
+      limits_ok = limits_ok && std::abs(C) <= kAngularSlop;
+      if (C == 0.0) continue;
+      const double ikk = k == 0 ? m.i00 : m.i11;
+      const double lambda = -C / ikk;
+      t.q[0] += (k == 0 ? m.i00 : m.i01) * lambda;
+      t.q[1] += (k == 0 ? m.i01 : m.i11) * lambda;
+    }
+    if (deepest >= -3 * kSlop && limits_ok) return;
+  }
+}
+
+// The ball's sweep over what is left of a step, against the arm's.
+struct Sweep {
+  double q_from[2], q_to[2];
+  double b_from[2], b_to[2];
+  double ball_at(int axis, double f) const { return b_from[axis] + f * (b_to[axis] - b_from[axis]); }
+  double q_at(int k, double f) const { return q_from[k] + f * (q_to[k] - q_from[k]); }
+};
+
+// Earliest fraction of the sweep at which the ball reaches the impact depth
+// against link k, by conservative advancement; > 1 if it does not.
+double link_impact_time(const Sweep& sweep, int link) {
+  const double moved = length(sweep.b_to[0] - sweep.b_from[0], sweep.b_to[1] - sweep.b_from[1]);
+  const double d0 = std::abs(sweep.q_to[0] - sweep.q_from[0]), d1 = std::abs(sweep.q_to[1] - sweep.q_from[1]);
+  const double rate = moved + d0 * kReachFromBase[link] + (link == 1 ? d1 * kLink1Reach : 0.0);
+  double f = 0.0;
+  for (int step = 0; step < kMaxAdvancementSteps; ++step) {
+    const ArmPose pose = arm_pose(sweep.q_at(0, f), sweep.q_at(1, f));
+    const double s = ball_link_contact(pose, link, sweep.ball_at(0, f), sweep.ball_at(1, f)).s;
+    if (s < kImpactSeparation + kImpactTolerance) return step == 0 ? 2.0 : f;  // already that deep: no impact
+    if (rate <= 0.0) return 2.0;
+    f += (s - kImpactSeparation) / rate;
+    if (f > 1.0) return 2.0;
+  }
+  return f;
+}
+
+// The step's joint rows alone (no contact): each joint goes to its motor
+// speed, or to its limit's speculative bound if the motor would cross it.
+// That is the solver's fixed point when a free joint's torque stays within
+// the motor's and a limited joint's motor pulls towards its limit (its limit
+// impulse then >= 0). Returns false, leaving t untouched, when it is not.
+bool joint_only(Table& t, const ArmMass& m, const double* motor, Solver& solver) {
+  const double h = kStep, cap = kMaxMotorTorque * h;
+  double target[2];
+  int clamped[2] = {0, 0};  // -1 at the lower bound, +1 at the upper
+  for (int k = 0; k < 2; ++k) {
+    const double lo = -std::max(t.q[k] - kLimits[k].lower, 0.0) / h;
+    const double hi = std::max(kLimits[k].upper - t.q[k], 0.0) / h;
+    target[k] = motor[k];
+    if (motor[k] < lo) target[k] = lo, clamped[k] = -1;
+    if (motor[k] > hi) target[k] = hi, clamped[k] = 1;
+  }
+  const double d0 = target[0] - t.v.dq[0], d1 = target[1] - t.v.dq[1];
+  const double p[2] = {m.m00 * d0 + m.m01 * d1, m.m01 * d0 + m.m11 * d1};
+  for (int k = 0; k < 2; ++k) {
+    if (clamped[k] == 0 && std::abs(p[k]) > cap) return false;
+    if (clamped[k] * p[k] > cap) return false;  // the limit would have to pull
+  }
+  t.v.dq[0] = target[0];
+  t.v.dq[1] = target[1];
+  // Impulses for warm starting: a limited joint's motor at full torque
+  // towards its target, the limit taking the rest.
+  for (int r = 0; r < solver.count; ++r) {
+    Row& row = solver.rows[r];
+    const int k = row.jq[0] != 0.0 ? 0 : 1;
+    const bool motor_row = row.slot < kLimitSlot;
+    const double motor_impulse = clamped[k] == 0 ? p[k] : -clamped[k] * cap;
+    if (motor_row) row.impulse = motor_impulse;
+    else row.impulse = (p[k] - motor_impulse) * row.jq[k] > 0 ? std::abs(p[k] - motor_impulse) : 0.0;
+  }
+  return true;
+}
+
+}  // namespace
+
+SoaTable::SoaTable(std::size_t count)
+    : q0_(count), q1_(count), dq0_(count), dq1_(count), ball_x_(count), ball_y_(count), ball_vx_(count),
+      ball_vy_(count), ball_spin_(count), knock0_(count), knock1_(count) {
+  for (auto& slot : warm_) slot.assign(count, 0.0);
+  reset();
+}
+
+void SoaTable::reset() {
+  SoaTableState start;
+  start.ball_x = kBallStartX;
+  start.ball_y = kBallStartY;
+  for (std::size_t i = 0; i < size(); ++i) set_state(i, start);
+}
+
+SoaTableState SoaTable::state(std::size_t i) const {
+  SoaTableState s;
+  s.angle[0] = q0_[i];
+  s.angle[1] = q1_[i];
+  s.speed[0] = dq0_[i];
+  s.speed[1] = dq1_[i];
+  s.ball_x = ball_x_[i];
+  s.ball_y = ball_y_[i];
+  s.ball_vx = ball_vx_[i];
+  s.ball_vy = ball_vy_[i];
+  s.ball_spin = ball_spin_[i];
+  return s;
+}
+
+void SoaTable::set_state(std::size_t i, const SoaTableState& s) {
+  q0_[i] = s.angle[0];
+  q1_[i] = s.angle[1];
+  dq0_[i] = s.speed[0];
+  dq1_[i] = s.speed[1];
+  ball_x_[i] = s.ball_x;
+  ball_y_[i] = s.ball_y;
+  ball_vx_[i] = s.ball_vx;
+  ball_vy_[i] = s.ball_vy;
+  ball_spin_[i] = s.ball_spin;
+  knock0_[i] = knock1_[i] = 0.0;
+  for (auto& slot : warm_) slot[i] = 0.0;
+}
+
+void SoaTable::observe(std::size_t i, double* observation) const {
+  observation[0] = static_cast<float>(static_cast<float>(ball_x_[i]) + (-kTableCentre));
+  observation[1] = static_cast<float>(static_cast<float>(ball_y_[i]) + (-kTableCentre));
+  observation[2] = q0_[i];
+  observation[3] = q1_[i];
+  observation[4] = dq0_[i] + knock0_[i];
+  observation[5] = dq1_[i] + knock1_[i];
+}
+
+void SoaTable::step(std::size_t i, const double* actions) {
+  Table t{{q0_[i], q1_[i]}, {{dq0_[i], dq1_[i]}, ball_vx_[i], ball_vy_[i], ball_spin_[i]}, ball_x_[i], ball_y_[i]};
+  const Table start = t;
+  const double h = kStep;
+  const ArmPose pose = arm_pose(t.q[0], t.q[1]);
+  const ArmMass m = arm_mass(t.q[1]);
+
+  // Free motion: Coriolis and centrifugal torques on the arm, damping on the ball (Box2D's 1/(1 + h c)).
+  {
+    const double g = kLinkMass[1] * kJointSpacing * kLink1Centre * std::sin(t.q[1]);
+    const double c0 = -g * (2 * t.v.dq[0] * t.v.dq[1] + t.v.dq[1] * t.v.dq[1]), c1 = g * t.v.dq[0] * t.v.dq[0];
+    t.v.dq[0] -= h * (m.i00 * c0 + m.i01 * c1);
+    t.v.dq[1] -= h * (m.i01 * c0 + m.i11 * c1);
+    t.v.vx *= 1.0 / (1.0 + h * kBallLinearDamping);
+    t.v.vy *= 1.0 / (1.0 + h * kBallLinearDamping);
+    t.v.spin *= 1.0 / (1.0 + h * kBallAngularDamping);
+  }
+
+  double warm[2 * kSlots];
+  for (int s = 0; s < 2 * kSlots; ++s) {
+    warm[s] = warm_[s][i];
+    warm_[s][i] = 0.0;
+  }
+  Solver solver;
+  solver.mass = &m;
+  const double motor[2] = {motor_speed(actions[0]), motor_speed(actions[1])};
+  for (int k = 0; k < 2; ++k) {
+    const double jq[2] = {k == 0 ? 1.0 : 0.0, k == 0 ? 0.0 : 1.0}, none[3] = {0, 0, 0};
+    Row& row = solver.add(jq, none, kMotorSlot + k);
+    row.target = motor[k];
+    row.hi = kMaxMotorTorque * h;
+    row.lo = -row.hi;
+    row.impulse = std::clamp(warm[2 * row.slot], row.lo, row.hi);
+  }
+  // Box2D 2.4's limits are speculative: the joint may close the gap to its
+  // limit within the step, no more. Only near ones can bind.
+  for (int k = 0; k < 2; ++k)
+    for (int side = 0; side < 2; ++side) {
+      const double gap = side == 0 ? t.q[k] - kLimits[k].lower : kLimits[k].upper - t.q[k];
+      if (gap > 0.1) continue;
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const double jq[2] = {k == 0 ? sign : 0.0, k == 0 ? 0.0 : sign}, none[3] = {0, 0, 0};
+      Row& row = solver.add(jq, none, kLimitSlot + 2 * k + side);
+      row.target = -std::max(gap, 0.0) / h;
+      row.lo = 0;
+      row.hi = HUGE_VAL;
+      row.impulse = warm[2 * row.slot];
+    }
+  // Contacts touching at the start of the step (Box2D's manifolds).
+  double ball_link_s[2];
+  unsigned manifolds = 0;
+  const int joint_rows = solver.count;
+  for (int link = 0; link < 2; ++link) {
+    const Contact c = ball_link_contact(pose, link, t.bx, t.by);
+    ball_link_s[link] = c.s;
+    if (c.s >= 0) continue;
+    double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
+    ball_rows(pose, link, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
+    ball_rows(pose, link, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
+    const double approach = jq_n[0] * t.v.dq[0] + jq_n[1] * t.v.dq[1] + c.nx * t.v.vx + c.ny * t.v.vy;
+    add_contact(solver, jq_n, jb_n, jq_t, jb_t, kBallLinkFriction, restitution_target(approach),
+                kBallLinkSlot + link, warm);
+    manifolds |= 1u << (kBallLinkSlot + link);
+  }
+  for (int wall = 0; wall < kLinkWalls; ++wall)
+    for (int corner = 0; corner < 4; ++corner) {
+      const Contact c = corner_wall_contact(pose, corner, wall);
+      if (c.s >= kLinkSpeculativeMargin) continue;
+      double jq_n[2], jq_t[2];
+      const double none[3] = {0, 0, 0};
+      point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq_n);
+      point_jacobian(pose, 1, c.px, c.py, -c.ny, c.nx, jq_t);
+      // Restitution 0; a corner may close its gap to one slop deep (where
+      // Box2D's position correction leaves it), no more.
+      add_contact(solver, jq_n, none, jq_t, none, kLinkWallFriction, -std::max(c.s + kSlop, 0.0) / h,
+                  kCornerSlot + 4 * wall + corner, warm);
+      manifolds |= 1u << (kCornerSlot + 4 * wall + corner);
+    }
+  for (int wall = 0; wall < 4; ++wall) {
+    const Contact c = ball_wall_contact(wall, t.bx, t.by);
+    if (c.s >= 0) continue;
+    double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
+    ball_rows(pose, -1, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
+    ball_rows(pose, -1, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
+    add_contact(solver, jq_n, jb_n, jq_t, jb_t, kBallWallFriction,
+                restitution_target(c.nx * t.v.vx + c.ny * t.v.vy), kBallWallSlot + wall, warm);
+    manifolds |= 1u << (kBallWallSlot + wall);
+  }
+
+  if (solver.count == joint_rows && !joint_only(t, m, motor, solver)) solver.solve(t.v);
+  if (solver.count > joint_rows) {
+    solver.solve(t.v);
+    // A pinch (the ball squeezed between a link and a wall) may leave the
+    // iterations short of convergence; the limits stay hard regardless.
+    for (int k = 0; k < 2; ++k)
+      t.v.dq[k] = std::clamp(t.v.dq[k], -std::max(t.q[k] - kLimits[k].lower, 0.0) / h,
+                             std::max(kLimits[k].upper - t.q[k], 0.0) / h);
+  }
+  for (int r = 0; r < solver.count; ++r) {
+    const Row& row = solver.rows[r];
+    warm_[2 * row.slot + (row.friction ? 1 : 0)][i] = row.impulse;
+  }
+
+  t.q[0] += h * t.v.dq[0];
+  t.q[1] += h * t.v.dq[1];
+  t.bx += h * t.v.vx;
+  t.by += h * t.v.vy;
+
+  const bool outside_limits = t.q[0] < kLimits[0].lower || t.q[0] > kLimits[0].upper ||
+                              t.q[1] < kLimits[1].lower || t.q[1] > kLimits[1].upper;
+  if (manifolds != 0 || outside_limits) correct_positions(t, manifolds);
+
+  // Continuous collision of the ball (a bullet): the first time in the
+  // step it would sink to the impact depth into a wall or a link, it is put
+  // back there, the impact is solved against that body alone, and the ball
+  // travels the rest of the step at its new velocity.
+  knock0_[i] = knock1_[i] = 0.0;
+  Sweep sweep{{start.q[0], start.q[1]}, {t.q[0], t.q[1]}, {start.bx, start.by}, {t.bx, t.by}};
+  double elapsed = 0.0;  // fraction of the step before the sweep begins
+  for (int impact = 0; impact < kMaxImpactsPerStep; ++impact) {
+    double first = 2.0;
+    int hit = -1;  // 0..3 a wall, 4 + k link k
+    for (int wall = 0; wall < 4; ++wall) {
+      const double from = ball_wall_contact(wall, sweep.b_from[0], sweep.b_from[1]).s;
+      const double to = ball_wall_contact(wall, sweep.b_to[0], sweep.b_to[1]).s;
+      if (from < kImpactSeparation + kImpactTolerance || to >= kImpactSeparation + kImpactTolerance) continue;
+      const double f = (from - kImpactSeparation) / (from - to);
+      if (f < first) first = f, hit = wall;
+    }
+    const double moved = length(sweep.b_to[0] - sweep.b_from[0], sweep.b_to[1] - sweep.b_from[1]);
+    const double sd0 = std::abs(sweep.q_to[0] - sweep.q_from[0]), sd1 = std::abs(sweep.q_to[1] - sweep.q_from[1]);
+    for (int link = 0; link < 2; ++link) {
+      // The first sweep starts where the step did: its separations are known.
+      if (impact == 0 && ball_link_s[link] - (moved + sd0 * kReachFromBase[link] + (link == 1 ? sd1 * kLink1Reach : 0.0)) >=
+                             kImpactSeparation + kImpactTolerance)
+        continue;
+      const double f = link_impact_time(sweep, link);
+      if (f < first) first = f, hit = 4 + link;
+    }
+    if (hit < 0) break;
+
+    const double bx = sweep.ball_at(0, first), by = sweep.ball_at(1, first);
+    const double qa[2] = {sweep.q_at(0, first), sweep.q_at(1, first)};
+    const ArmPose at = arm_pose(qa[0], qa[1]);
+    ImpactContact contacts[5];
+    int count = 1;
+    FreeBody body;
+    int link = -1;
+    if (hit < 4) {
+      contacts[0].c = ball_wall_contact(hit, bx, by);
+      contacts[0].mu = kBallWallFriction;
+    } else {
+      link = hit - 4;
+      contacts[0].c = ball_link_contact(at, link, bx, by);
+      contacts[0].mu = kBallLinkFriction;
+      contacts[0].with_body = true;
+      const double centre = link == 0 ? kLink0Centre : kLink1Centre;
+      body.cx = joint_x(at, link) + centre * at.ux[link];
+      body.cy = joint_y(at, link) + centre * at.uy[link];
+      body.inv_mass = 1.0 / kLinkMass[link];
+      body.inv_inertia = 1.0 / kLinkInertia[link];
+      // Velocity of the link's centre and its angular velocity, from the joint speeds.
+      double jx[2], jy[2];
+      point_jacobian(at, link, body.cx, body.cy, 1, 0, jx);
+      point_jacobian(at, link, body.cx, body.cy, 0, 1, jy);
+      body.vx = jx[0] * t.v.dq[0] + jx[1] * t.v.dq[1];
+      body.vy = jy[0] * t.v.dq[0] + jy[1] * t.v.dq[1];
+      body.w = t.v.dq[0] + (link == 1 ? t.v.dq[1] : 0.0);
+    }
+    for (int wall = 0; wall < 4; ++wall) {
+      if (wall == hit) continue;
+      const Contact touching = ball_wall_contact(wall, bx, by);
+      if (touching.s >= 0) continue;
+      contacts[count].c = touching;
+      contacts[count++].mu = kBallWallFriction;
+    }
+    const Contact& c = contacts[0].c;
+    const double knock = resolve_impact(contacts, count, body, bx, by, t.v.vx, t.v.vy, t.v.spin);
+
+    const double rest = (1.0 - elapsed) * (1.0 - first);  // of the step, after the impact
+    if (link >= 0) {
+      // Box2D reads the knocked-back link's speed once, and its angle keeps
+      // the rotation of the rest of the step; the motors take over next step.
+      double shift = knock * rest * h;
+      if (link == 0) {
+        knock0_[i] += knock;
+        knock1_[i] -= knock;
+        t.q[0] = std::clamp(t.q[0] + shift, kLimits[0].lower, kLimits[0].upper);
+        t.q[1] = std::clamp(t.q[1] - shift, kLimits[1].lower, kLimits[1].upper);
+      } else {
+        knock1_[i] += knock;
+        t.q[1] = std::clamp(t.q[1] + shift, kLimits[1].lower, kLimits[1].upper);
+      }
+    }
+    // Box2D's time-of-impact position step leaves the pair about a slop deep.
+    const double out = -kSlop - c.s;
+    sweep.b_from[0] = bx + (out > 0 ? out * c.nx : 0.0);
+    sweep.b_from[1] = by + (out > 0 ? out * c.ny : 0.0);
+    sweep.b_to[0] = sweep.b_from[0] + rest * h * t.v.vx;
+    sweep.b_to[1] = sweep.b_from[1] + rest * h * t.v.vy;
+    sweep.q_from[0] = qa[0];
+    sweep.q_from[1] = qa[1];
+    sweep.q_to[0] = t.q[0];
+    sweep.q_to[1] = t.q[1];
+    elapsed += (1.0 - elapsed) * first;
+    t.bx = sweep.b_to[0];
+    t.by = sweep.b_to[1];
+  }
+
+  q0_[i] = t.q[0];
+  q1_[i] = t.q[1];
+  dq0_[i] = t.v.dq[0];
+  dq1_[i] = t.v.dq[1];
+  ball_x_[i] = t.bx;
+  ball_y_[i] = t.by;
+  ball_vx_[i] = t.v.vx;
+  ball_vy_[i] = t.v.vy;
+  ball_spin_[i] = t.v.spin;
+}
+
+}  // namespace serene::curling

@@ -1,0 +1,57 @@
+#pragma once
+// The fast Curling backend: hand-written 2-D contact physics for exactly this
+// scene, a slice of tables stored as structure of arrays (one entry per
+// individual) and stepped in lockstep.
+//
+// The arm lives in joint space (q, dq): its two revolute joints hold exactly,
+// so only the motors, the limits and the contacts are constraint rows, solved
+// by sequential impulses with the arm's 2x2 mass matrix. The ball is a free
+// disc (x, y, spin). Box2D's semantics that decide where the ball ends are
+// kept (slop, skin, restitution threshold, friction and restitution mixing,
+// damping, Baumgarte), and its continuous collision too: a bullet that would
+// sink deeper than 3 slops within a step is stopped at that depth and the
+// impact solved against the struck link as a free body, as Box2D's
+// time-of-impact sub-step does (its joints are not part of that sub-step).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace serene::curling {
+
+// One table's full state, in the world frame (origin at the table's corner).
+struct SoaTableState {
+  double angle[2] = {0, 0};  // joint angles q0 (link 0 vs the wall), q1 (link 1 vs link 0)
+  double speed[2] = {0, 0};  // joint speeds
+  double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0, ball_spin = 0;
+};
+
+class SoaTable {
+ public:
+  explicit SoaTable(std::size_t count);
+
+  std::size_t size() const { return q0_.size(); }
+  // Every table back at the start, at rest.
+  void reset();
+  // [ball_x, ball_y (table frame, in float), angle_0, angle_1, speed_0, speed_1],
+  // the speeds as Box2D reads them after an impact knocked a link back.
+  void observe(std::size_t i, double* observation) const;
+  // One env step of table i: motor speeds from the two actions.
+  void step(std::size_t i, const double* actions);
+
+  SoaTableState state(std::size_t i) const;
+  // Places table i in a given state (scenario tests); contacts start cold.
+  void set_state(std::size_t i, const SoaTableState& state);
+
+  // Contact slots: motors, limits, ball-wall, ball-link, link 1 corner-wall;
+  // each holds a normal and a tangent impulse kept for warm starting.
+  static constexpr int kSlots = 2 + 4 + 4 + 2 + 12;
+
+ private:
+  std::vector<double> q0_, q1_, dq0_, dq1_;
+  std::vector<double> ball_x_, ball_y_, ball_vx_, ball_vy_, ball_spin_;
+  // Joint-speed offsets Box2D reports after a time-of-impact knock-back.
+  std::vector<double> knock0_, knock1_;
+  std::array<std::vector<double>, 2 * kSlots> warm_;  // [2 slot + tangent][individual]
+};
+
+}  // namespace serene::curling
