@@ -21,3 +21,8 @@ if(MPI_CXX_FOUND)
     target_compile_definitions(serene_spread_latency PRIVATE SERENE_BENCH_ANTMAZE)
   endif()
 endif()
+
+# The Curling agreement study (README.md, Curling): SoA against Box2D.
+add_executable(curling_agreement curling_agreement.cpp)
+target_link_libraries(curling_agreement PRIVATE serene_task_curling serene_algorithms)
+target_compile_definitions(curling_agreement PRIVATE SERENE_CURLING_GOLDEN="${PROJECT_SOURCE_DIR}/tests/data/curling_golden.csv")

@@ -7,7 +7,7 @@ namespace serene {
 namespace {
 
 struct CurlingFlags {
-  std::string backend = "box2d";
+  std::string backend = "soa";
 };
 
 // The four walls as [x_min, y_min, x_max, y_max] in the table frame (BD
@@ -28,8 +28,8 @@ TaskBinding curling_binding() {
   task.name = "curling";
   task.default_episode_steps = curling::kEpisodeSteps;
   task.add_options = [flags](CLI::App& app) {
-    app.add_option("--backend", flags->backend, "Physics: box2d (Box2D 2.4.1, the original setup)")
-        ->check(CLI::IsMember({"box2d"}))
+    app.add_option("--backend", flags->backend, "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)")
+        ->check(CLI::IsMember({"soa", "box2d"}))
         ->capture_default_str();
   };
   task.describe = [flags] {
