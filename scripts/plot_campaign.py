@@ -8,7 +8,9 @@ Writes, and prints the paths of:
   CAMPAIGN_DIR/figures/max_reward.{png,pdf}    max reward against evaluations, one row of panels
                                                per task, one panel per reward area
   CAMPAIGN_DIR/figures/budget_split.{png,pdf}  a stacked bar per algorithm: the share of the
-                                               budget unrewarded (exploration), then in each area
+                                               budget unrewarded (exploration), then in each area;
+                                               "serene (phases)": SERENE's exploration phase, then
+                                               its emitters' evaluations by ancestor area
   CAMPAIGN_DIR/figures/archives.{png,pdf}      the final archives of the first seed, one panel
                                                per (task, algorithm), over the task's picture
   CAMPAIGN_DIR/summary.md, summary.csv         final coverage and max reward per area,
@@ -98,28 +100,45 @@ def plot_max_reward(grid, runs, out):
     return save(fig, out, "max_reward", FORMATS)
 
 
+def budget_shares(run, areas):
+    """Shares of a run's evaluations: unrewarded, then rewarded in each area (SPEC §5)."""
+    s = run["summary"]
+    return [s["evals_exploration"] / s["evaluations"]] + [s["evals_per_area"][a] / s["evaluations"] for a in range(areas)]
+
+
+def budget_shares_by_phase(run, areas):
+    """SERENE's shares as the released code counted them: the exploration phase, then every
+    emitter evaluation (bootstrap and emitter steps) under its ancestor's area."""
+    s = run["summary"]
+    per_area = [0.0] * areas
+    for emitter in run["emitters"]:
+        per_area[int(emitter["area"])] += float(emitter["evaluations"])
+    return [s["evals_per_phase"]["exploration"] / s["evaluations"]] + [e / s["evaluations"] for e in per_area]
+
+
 def plot_budget_split(grid, runs, out):
     tasks = [t for t in grid["tasks"] if any(key[0] == t for key in runs)]
-    width = max(4.5, 1.0 * len(grid["algorithms"]) + 1.5)
+    width = max(4.5, 1.0 * (len(grid["algorithms"]) + 1) + 1.5)
     fig, axes = plt.subplots(1, len(tasks), figsize=(width * len(tasks), 3.8), squeeze=False)
     for ax, task in zip(axes[0], tasks):
-        algorithms = algorithms_of(grid, runs, task)
         areas = areas_of(runs, task)
-        parts = ["exploration"] + ["area %d" % a for a in range(areas)]
-        bottoms = [0.0] * len(algorithms)
-        for p, part in enumerate(parts):
-            shares = []
-            for algorithm in algorithms:
-                summaries = [run["summary"] for run in runs[(task, algorithm)]]
-                counts = [s["evals_exploration"] if p == 0 else s["evals_per_area"][p - 1] for s in summaries]
-                shares.append(mean_std([c / s["evaluations"] for c, s in zip(counts, summaries)])[0])
-            ax.bar(algorithms, shares, bottom=bottoms, label=part,
+        bars = [(a, budget_shares) for a in algorithms_of(grid, runs, task)]
+        if (task, "serene") in runs:
+            bars.append(("serene\n(phases)", budget_shares_by_phase))
+        labels = [label for label, _ in bars]
+        shares = [[mean_std(list(parts))[0] for parts in
+                   zip(*[share(run, areas) for run in runs[(task, label.split("\n")[0])]])] for label, share in bars]
+        bottoms = [0.0] * len(bars)
+        for p, part in enumerate(["exploration"] + ["area %d" % a for a in range(areas)]):
+            heights = [bar[p] for bar in shares]
+            ax.bar(labels, heights, bottom=bottoms, label=part,
                    color="0.75" if p == 0 else plt.get_cmap("Set1")(p - 1))
-            bottoms = [b + s for b, s in zip(bottoms, shares)]
+            bottoms = [b + h for b, h in zip(bottoms, heights)]
         ax.set_title(task)
         ax.set_ylim(0, 1)
         ax.set_ylabel("share of the evaluations (mean over seeds)")
         ax.legend(fontsize=8, loc="lower right")
+        ax.tick_params(axis="x", labelsize=8)
     return save(fig, out, "budget_split", FORMATS)
 
 

@@ -33,6 +33,7 @@ def read_run(path):
         "config": config,
         "metrics": read_csv(os.path.join(path, "metrics.csv")),
         "archives": archives,
+        "emitters": read_csv(os.path.join(path, "emitters.csv")) if os.path.exists(os.path.join(path, "emitters.csv")) else [],
         "summary": read_json(summary_path) if os.path.exists(summary_path) else None,
         "label": "%s %s (seed %s)" % (config["task"], config["algorithm"], config["seed"]),
     }
