@@ -1,20 +1,17 @@
 // serene_campaign as a researcher runs it: the run folders of a tiny grid,
 // skipping complete runs, redoing partial ones, both parallel modes, the
 // campaign.json guard, failures and interrupts, and one-line errors.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "support/child_process.hpp"
 #include "support/folder_snapshot.hpp"
 #include "support/task_binary_test.hpp"
-
-extern char** environ;
 
 namespace serene {
 namespace {
@@ -148,19 +145,11 @@ TEST_F(CampaignBinary, InterruptedCampaignResumesToTheSameResults) {
   ASSERT_EQ(run(grid + " --out " + out("reference")).exit_code, 0);
 
   const std::string folder = out("c");
-  std::vector<std::string> words = {SERENE_CAMPAIGN_BINARY, "--tasks", "redarm", "--algos", "ns,rnd", "--seeds",
-                                    "1-2", "--budget", "4000", "--threads", "2", "--out", folder};
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir_ / "interrupt.err").c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = serene::testing::spawn_child(
+      SERENE_CAMPAIGN_BINARY,
+      {"--tasks", "redarm", "--algos", "ns,rnd", "--seeds", "1-2", "--budget", "4000", "--threads", "2", "--out", folder},
+      (dir_ / "interrupt.err").string());
+  ASSERT_GT(pid, 0);
   // Interrupt once the first run is complete, with the others still to do.
   const fs::path first = fs::path(folder) / "redarm" / "ns" / "seed_1" / "summary.json";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);

@@ -2,10 +2,8 @@
 // after a checkpoint (or killed with SIGKILL between two) and resumed ends
 // byte for byte like an uninterrupted run, for every algorithm; a checkpoint
 // that cannot continue this run is refused without touching its folder.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -13,24 +11,18 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "support/child_process.hpp"
+#include "support/folder_snapshot.hpp"
 #include "support/task_binary_test.hpp"
 #include "tasks/experiment/checkpoint_file.hpp"
-
-extern char** environ;
 
 namespace serene {
 namespace {
 
 namespace fs = std::filesystem;
+using serene::testing::folder_contents;
 using serene::testing::Result;
 using serene::testing::slurp;
-
-// Every file of a folder with its bytes.
-std::map<std::string, std::string> folder_contents(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::directory_iterator(dir)) files[entry.path().filename().string()] = slurp(entry.path());
-  return files;
-}
 
 // The outputs of a run that must not depend on interruptions: every CSV, and
 // summary.json without its timing.
@@ -248,21 +240,6 @@ TEST_F(RedarmCheckpoints, RefusesACheckpointOfAnotherTask) {
   expect_refusal("--resume " + maze.string(), maze, "holds a checkpoint of task hardmaze; this is serene_redarm");
 }
 
-// Starts the binary as a child process, its output discarded.
-pid_t spawn_binary(const std::vector<std::string>& arguments) {
-  std::vector<char*> argv{const_cast<char*>(SERENE_REDARM_BINARY)};
-  for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int failed = posix_spawn(&pid, SERENE_REDARM_BINARY, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return failed ? -1 : pid;
-}
-
 TEST_F(RedarmCheckpoints, ARunKilledWithSigkillBetweenCheckpointsResumesToTheUninterruptedResult) {
   const std::vector<std::string> arguments = {"--algo", "ns", "--budget", "12000", "--seed", "2",
                                               "--episode-steps", "30", "--threads", "2"};
@@ -270,7 +247,7 @@ TEST_F(RedarmCheckpoints, ARunKilledWithSigkillBetweenCheckpointsResumesToTheUni
   std::vector<std::string> checkpointed = arguments;
   for (const char* extra : {"--checkpoint-every", "2000", "--out"}) checkpointed.push_back(extra);
   checkpointed.push_back(killed.string());
-  const pid_t child = spawn_binary(checkpointed);
+  const pid_t child = serene::testing::spawn_child(SERENE_REDARM_BINARY, checkpointed);
   ASSERT_GT(child, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!fs::exists(killed / kCheckpointFileName) && std::chrono::steady_clock::now() < deadline)
