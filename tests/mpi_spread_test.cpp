@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "support/mpi_launch.hpp"
 #include "support/task_binary_test.hpp"
 #include "support/thread_identity.hpp"
 #include "tasks/experiment/csv.hpp"
@@ -17,11 +18,10 @@
 namespace serene {
 namespace {
 
+using serene::testing::error_lines;
 using serene::testing::Result;
 using serene::testing::slurp;
 namespace fs = std::filesystem;
-
-const std::string kTwoRanks = std::string(SERENE_MPIEXEC) + " --allow-run-as-root --oversubscribe -n 2 ";
 
 std::set<std::string> file_names(const fs::path& dir) {
   std::set<std::string> names;
@@ -35,21 +35,12 @@ nlohmann::json json_without(const fs::path& file, std::initializer_list<const ch
   return value;
 }
 
-// Lines of stderr that are ours (mpirun adds its own banners).
-std::vector<std::string> error_lines(const std::string& err, const std::string& program) {
-  std::vector<std::string> lines;
-  std::istringstream in(err);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(program + ": ", 0) == 0) lines.push_back(line);
-  return lines;
-}
-
 class SpreadRun : public serene::testing::TaskBinaryTest {
  protected:
   SpreadRun() : TaskBinaryTest(SERENE_REDARM_BINARY, "serene_redarm") {}
 
   Result two_ranks(const std::string& binary, const std::string& arguments) const {
-    return run_command(kTwoRanks + binary + " " + arguments);
+    return run_command(serene::testing::two_ranks(binary + " " + arguments));
   }
 
   // Runs `arguments` once in one process on 2 threads and once over 2 ranks
@@ -64,7 +55,9 @@ class SpreadRun : public serene::testing::TaskBinaryTest {
     ASSERT_EQ(two.exit_code, 0) << two.err;
     ASSERT_EQ(file_names(single), file_names(spread));
     for (const std::string& file : file_names(single)) {
-      if (fs::path(file).extension() == ".csv") EXPECT_EQ(slurp(single / file), slurp(spread / file)) << file;
+      if (fs::path(file).extension() == ".csv") {
+        EXPECT_EQ(slurp(single / file), slurp(spread / file)) << file;
+      }
     }
     const auto timings = {"wall_seconds", "evaluation_seconds", "evaluations_per_second"};
     EXPECT_EQ(json_without(single / "summary.json", timings), json_without(spread / "summary.json", timings));
@@ -143,19 +136,13 @@ TEST_F(SpreadRun, AWorkerThatCannotSetUpStopsTheRunWithItsReason) {
 }
 
 TEST_F(SpreadRun, AKilledWorkerStopsTheRunAndLeavesItsFilesValid) {
-  // Kills rank 1 (found by its Open MPI rank among mpirun's children) once
-  // the run has written config.json, then waits for mpirun.
+  // Kills rank 1 a second after the run has written config.json.
   const fs::path out = dir_ / "run";
-  const fs::path script = write_file("kill_worker.sh", kTwoRanks + SERENE_HARDMAZE_BINARY +
-      " --algo ns --budget 1000000 --threads 1 --metrics-every 100 --out " + out.string() + R"( &
-launcher=$!
-for _ in $(seq 300); do [ -s )" + (out / "config.json").string() + R"( ] && break; sleep 0.1; done
-sleep 1
-for child in $(pgrep -P $launcher); do
-  if tr '\0' '\n' < /proc/$child/environ | grep -qx OMPI_COMM_WORLD_RANK=1; then kill -KILL $child; fi
-done
-wait $launcher
-)");
+  const std::string launch = serene::testing::two_ranks(
+      std::string(SERENE_HARDMAZE_BINARY) + " --algo ns --budget 1000000 --threads 1 --metrics-every 100 --out " +
+      out.string());
+  const fs::path script =
+      write_file("kill_worker.sh", serene::testing::stop_when_ready_script(launch, out / "config.json", "KILL", 1, 1.0));
   const Result result = run_command("bash " + script.string());
   EXPECT_NE(result.exit_code, 0);
   const auto lines = error_lines(result.err, "serene_hardmaze");

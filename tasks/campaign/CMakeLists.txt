@@ -1,8 +1,10 @@
-# serene_campaign: a grid of runs of every task binding, in one process.
+# serene_campaign: a grid of runs of every task binding, in one process or shared
+# out over MPI ranks (each run whole on one rank).
 add_library(serene_campaign_lib STATIC
   campaign_folder.cpp
   campaign_grid.cpp
   campaign_runner.cpp
+  campaign_tally.cpp
   run_command.cpp
   run_folder.cpp
   task_registry.cpp

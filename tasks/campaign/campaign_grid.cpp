@@ -65,6 +65,10 @@ std::string describe(const CampaignGrid& grid) {
 
 }  // namespace
 
+std::string run_name(const RunSpec& run) {
+  return run.task + " " + run.algorithm + " seed " + std::to_string(run.seed);
+}
+
 std::vector<std::string> parse_name_list(const std::string& flag, const std::string& text,
                                          const std::vector<std::string>& known) {
   std::vector<std::string> names;

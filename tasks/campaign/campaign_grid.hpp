@@ -27,6 +27,9 @@ struct RunSpec {
   long budget = 0;
 };
 
+// "redarm ns seed 2", as the campaign's lines name a run.
+std::string run_name(const RunSpec& run);
+
 // "a,b,c" checked against `known` (no empty names, no repeats).
 std::vector<std::string> parse_name_list(const std::string& flag, const std::string& text,
                                          const std::vector<std::string>& known);

@@ -26,20 +26,25 @@ struct PendingRun {
 };
 
 // The progress lines, "[3/30] hardmaze ns seed 2: done in 41 s, coverage
-// 0.71", each written whole so that runs side by side never mix them.
+// 0.71" ("[rank 1, 3/15] ..." over several ranks, counting the rank's share),
+// each written whole in one write so that runs side by side, and ranks whose
+// output the MPI launcher forwards, never mix them.
 class ProgressReport {
  public:
-  explicit ProgressReport(std::size_t total) : total_(total) {}
+  ProgressReport(std::size_t total, int worker, int workers)
+      : total_(total), label_(workers > 1 ? "rank " + std::to_string(worker) + ", " : "") {}
   void line(const RunSpec& run, const std::string& what) {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++finished_;
-    std::cout << "[" << finished_ << "/" << total_ << "] " << run.task << " " << run.algorithm << " seed "
-              << run.seed << ": " << what << std::endl;
+    const std::string text = "[" + label_ + std::to_string(finished_) + "/" + std::to_string(total_) + "] " +
+                             run_name(run) + ": " + what + "\n";
+    std::cout << text << std::flush;
   }
 
  private:
   std::mutex mutex_;
   std::size_t total_;
+  std::string label_;
   std::size_t finished_ = 0;
 };
 
@@ -63,21 +68,25 @@ std::string verb(RunFolderState state) {
 
 }  // namespace
 
-int run_campaign(const CampaignGrid& grid, const CampaignOptions& options) {
+CampaignTally run_campaign(const CampaignGrid& grid, const CampaignOptions& options) {
   const std::vector<RunSpec> runs = expand(grid);
   std::vector<RunSpec> share;
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (runs_on_worker(i, options.worker, options.workers)) share.push_back(runs[i]);
 
-  ProgressReport report(share.size());
+  CampaignTally tally;
+  tally.runs = share.size();
+  ProgressReport report(share.size(), options.worker, options.workers);
   std::vector<PendingRun> pending;
   for (const RunSpec& run : share) {
     const std::string folder = run_folder_path(options.out, run);
     const RunFolderState state = run_folder_state(folder);
-    if (state == RunFolderState::complete)
+    if (state == RunFolderState::complete) {
+      ++tally.skipped;
       report.line(run, "complete, skipped");
-    else
+    } else {
       pending.push_back({run, folder, state});
+    }
   }
 
   const bool side_by_side = options.mode == ParallelMode::runs;
@@ -85,16 +94,29 @@ int run_campaign(const CampaignGrid& grid, const CampaignOptions& options) {
   const RunResources resources{side_by_side ? 1 : options.threads, options.checkpoint_every};
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
+  std::mutex tally_mutex;
   const auto work = [&] {
     while (!failed) {
       const std::size_t index = next++;
       if (index >= pending.size()) return;
       const PendingRun& run = pending[index];
-      remove_leftover_temporaries(run.folder);
       const auto start = std::chrono::steady_clock::now();
-      const int code = run_in_process(make_task_binding(run.spec.task),
-                                      run_arguments(run.spec, run.folder, run.state, resources, grid.run_arguments));
+      int code = 1;
+      try {
+        remove_leftover_temporaries(run.folder);
+        code = run_in_process(make_task_binding(run.spec.task),
+                              run_arguments(run.spec, run.folder, run.state, resources, grid.run_arguments));
+      } catch (const std::exception& error) {  // the file system failing under the campaign
+        std::cerr << "serene_campaign: error: " + run_name(run.spec) + ": " + error.what() + "\n" << std::flush;
+      }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      {
+        const std::lock_guard<std::mutex> lock(tally_mutex);
+        if (code == 0)
+          ++tally.done;
+        else
+          tally.failed.push_back(run_name(run.spec));
+      }
       if (code != 0) {
         failed = true;
         report.line(run.spec, "failed (exit " + std::to_string(code) + "), see the error above; no new run starts");
@@ -108,7 +130,7 @@ int run_campaign(const CampaignGrid& grid, const CampaignOptions& options) {
   for (int slot = 1; slot < slots; ++slot) threads.emplace_back(work);
   work();
   for (std::thread& thread : threads) thread.join();
-  return failed ? 1 : 0;
+  return tally;
 }
 
 }  // namespace serene

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tasks/campaign/campaign_grid.hpp"
+#include "tasks/campaign/campaign_tally.hpp"
 
 namespace serene {
 
@@ -18,12 +19,12 @@ struct CampaignOptions {
   ParallelMode mode = ParallelMode::runs;
   int threads = 1;
   long checkpoint_every = 0;  // 0: runs do not checkpoint
-  int worker = 0;             // this process's share: runs_on_worker(i, worker, workers)
-  int workers = 1;
+  int worker = 0;             // this process's share: runs_on_worker(i, worker, workers);
+  int workers = 1;            // under MPI, worker = rank and workers = ranks
 };
 
-// Returns the exit code: 0 when every run of the share is complete, 1 when a
-// run failed (no new run starts after a failure; those in flight finish).
-int run_campaign(const CampaignGrid& grid, const CampaignOptions& options);
+// Returns what became of the share's runs. After a failure no new run of the
+// share starts; the runs in flight finish.
+CampaignTally run_campaign(const CampaignGrid& grid, const CampaignOptions& options);
 
 }  // namespace serene

@@ -1,5 +1,5 @@
 #pragma once
-// Which runs of a campaign a worker (a process, later an MPI rank) executes.
+// Which runs of a campaign a worker (an MPI rank, or the process alone) executes.
 // The share depends only on the run's index in expand()'s order, never on
 // which runs are already done, so every worker computes the same split.
 #include <cstddef>

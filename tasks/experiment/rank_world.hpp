@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/evaluation.hpp"
 #include "tasks/experiment/batch_split.hpp"
@@ -16,8 +17,8 @@ namespace serene {
 
 class RankWorld {
  public:
-  // This process alone, whatever the launch: how a campaign will run each
-  // run whole on one rank.
+  // This process alone, whatever the launch: how a campaign runs each run
+  // whole on one rank.
   RankWorld() = default;
   // Joins the launcher's MPI world if there is one (and MPI is built in),
   // else this process alone.
@@ -46,6 +47,13 @@ class RankWorld {
   // Root: ends every worker's serve loop. Call it exactly once, on every way
   // out, so no worker waits forever.
   void stop_workers() const;
+
+  // Collectives for a campaign, whose ranks each run whole runs. Every rank
+  // must call them, in the same order.
+  // Every rank gets rank 0's `text` (the others' argument is ignored).
+  std::string broadcast_from_root(const std::string& text) const;
+  // Rank 0 gets every rank's `text`, by rank; the other ranks get nothing.
+  std::vector<std::string> gather_at_root(const std::string& text) const;
 
  private:
   int rank_ = 0;

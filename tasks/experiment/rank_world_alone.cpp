@@ -16,4 +16,7 @@ std::unique_ptr<BatchEvaluator> RankWorld::spread(BatchEvaluator&, SpreadMode) c
 void RankWorld::serve(BatchEvaluator*, const std::string&) const {}
 void RankWorld::stop_workers() const {}
 
+std::string RankWorld::broadcast_from_root(const std::string& text) const { return text; }
+std::vector<std::string> RankWorld::gather_at_root(const std::string& text) const { return {text}; }
+
 }  // namespace serene

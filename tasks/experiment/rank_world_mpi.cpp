@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "engine/parallel.hpp"
 #include "tasks/experiment/mpi_batches.hpp"
@@ -80,6 +81,33 @@ void RankWorld::serve(BatchEvaluator* local, const std::string& setup_error) con
 
 void RankWorld::stop_workers() const {
   if (size_ > 1) stop_spread_workers();
+}
+
+// Campaign texts are a few hundred bytes (a grid, a tally): far below int's range.
+std::string RankWorld::broadcast_from_root(const std::string& text) const {
+  if (size_ == 1) return text;
+  int length = static_cast<int>(text.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::string shared = is_root() ? text : std::string(static_cast<std::size_t>(length), '\0');
+  MPI_Bcast(shared.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  return shared;
+}
+
+std::vector<std::string> RankWorld::gather_at_root(const std::string& text) const {
+  if (size_ == 1) return {text};
+  int length = static_cast<int>(text.size());
+  std::vector<int> lengths(is_root() ? size_ : 0), offsets(is_root() ? size_ : 0);
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  int total = 0;
+  for (std::size_t r = 0; r < lengths.size(); ++r) {
+    offsets[r] = total;
+    total += lengths[r];
+  }
+  std::string all(static_cast<std::size_t>(total), '\0');
+  MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  std::vector<std::string> texts;
+  for (std::size_t r = 0; r < lengths.size(); ++r) texts.push_back(all.substr(offsets[r], lengths[r]));
+  return texts;
 }
 
 }  // namespace serene
