@@ -134,7 +134,8 @@ TEST(CurlingSoaContact, AnObliqueBounceRollsAlongTheWall) {
 // at 1 rad/s (a contact below the restitution threshold, then pushing), and
 // both joints at 1 rad/s (about 4.7 m/s out, with restitution). Box2D's
 // outgoing velocity over the first three steps of motion is matched within
-// 2 % of the speed (measured at most 0.9 % and 0.7 %).
+// 0.5 % of the speed (measured at most 0.08 % and 0.07 %; 0.9 % and 0.7 %
+// when the contact solve stopped at 20 sweeps unconverged).
 TEST(CurlingSoaContact, ABallStruckByTheArmLeavesAsInBox2d) {
   for (double joint0 : {0.0, 1.0}) {
     SCOPED_TRACE("joint 0 at " + std::to_string(joint0));
@@ -150,7 +151,7 @@ TEST(CurlingSoaContact, ABallStruckByTheArmLeavesAsInBox2d) {
       const SoaTableState s = soa.state(0);
       if (v[0] == 0 && s.ball_vx == 0) continue;
       const double speed = std::hypot(v[0], v[1]);
-      const double tolerance = 0.02 * speed;
+      const double tolerance = 0.005 * speed;
       EXPECT_NEAR(s.ball_vx, v[0], tolerance) << "step " << t;
       EXPECT_NEAR(s.ball_vy, v[1], tolerance) << "step " << t;
       ++moving;

@@ -22,16 +22,18 @@ constexpr double kMaxAngularCorrection = 8.0 / 180.0 * M_PI;
 constexpr double kImpactSeparation = -3 * kSlop;
 constexpr double kImpactTolerance = 0.25 * kSlop;
 // Joint space removes the joints' own rows, which is what needed Box2D's
-// 100 iterations. 20 converge the motors (Gauss-Seidel on the 2x2 mass
-// matrix contracts by about 0.4 an iteration) and the contacts of the
-// single-contact tests; 10 move the coverage of README's agreement study
-// twice as far off Box2D's as 20 (17 % against 8 %, 400 genomes).
+// 100 iterations. At most 20 sweeps; the exact active-set steps below make
+// the solve converge in 2.5 on average (sweeps alone took 8).
 constexpr int kSolverIterations = 20;
 constexpr int kImpactIterations = 10;
 // An iteration whose largest impulse change is below this (N s; the ball's
 // momentum at 1.4 mm/s) ends the solve: resting and pinched contacts start
 // from last step's impulses and stop after one or two iterations.
 constexpr double kConverged = 1e-4;
+// After which sweeps (bit k: sweep k, from 0) the solver tries an exact
+// step on the active set: after the first, which has found the active set
+// of most pinches, and once more after the third.
+constexpr unsigned kActiveSetSweeps = 0b101;
 constexpr int kMaxPositionIterations = 8;
 constexpr int kMaxImpactsPerStep = 4;
 constexpr int kMaxAdvancementSteps = 30;
@@ -53,6 +55,9 @@ const double kAxialHigh[2] = {kLink0Centre + kLinkHalfLength, kLink1Centre + kLi
 
 const double kBallMass = kBallDensity * kBox2dPi * kBallR * kBallR;
 const double kBallInertia = 0.5 * kBallMass * kBallR * kBallR;
+// Multiplying by these saves a division in each of the solver's hot spots.
+const double kInvBallMass = 1.0 / kBallMass;
+const double kInvBallInertia = 1.0 / kBallInertia;
 const double kLinkMass[2] = {kLink0Density * 2 * kLinkHalfWidth * kLinkLength,
                              kLink1Density * 2 * kLinkHalfWidth * kLinkLength};
 // Box2D's box inertia about its centre (the skin adds no mass).
@@ -63,6 +68,13 @@ const double kLinkInertia[2] = {
 // point moves per radian, for the time-of-impact search.
 const double kLink1Reach = std::hypot(kAxialHigh[1], kHalfWidth);
 const double kReachFromBase[2] = {std::hypot(kAxialHigh[0], kHalfWidth), kJointSpacing + kLink1Reach};
+// Broad phase of ball against link: a ball centre farther than this from a
+// link's centre is more than kFarSeparation from its skinned box (whose
+// circumscribed circle has radius hypot(0.5, 0.05) + skin). That bound
+// stands in for the separation: no contact, and the time-of-impact search
+// advances from it safely (it only underestimates).
+constexpr double kFarSeparation = 0.25;
+const double kFarDistance = std::hypot(kLinkHalfLength, kHalfWidth) + kSkin + kBallR + kFarSeparation;
 
 // Box2D mixes friction as sqrt(f1 f2) and restitution as max(r1, r2).
 const double kBallLinkFriction = std::sqrt(double{kBallFriction} * kLinkFriction);
@@ -93,35 +105,62 @@ struct ArmMass {
   double i00, i01, i11;
 };
 
-ArmMass arm_mass(double q1) {
-  const double c = std::cos(q1);
+ArmMass arm_mass(double cos_q1) {
+  const double c = cos_q1;
   const double m1 = kLinkMass[1], a1 = kLink1Centre, l = kJointSpacing;
   ArmMass m;
   m.m11 = kLinkInertia[1] + m1 * a1 * a1;
   m.m01 = m.m11 + m1 * l * a1 * c;
   m.m00 = kLinkInertia[0] + kLinkMass[0] * kLink0Centre * kLink0Centre + m.m11 + m1 * l * l + 2 * m1 * l * a1 * c;
   const double det = m.m00 * m.m11 - m.m01 * m.m01;
-  m.i00 = m.m11 / det;
-  m.i01 = -m.m01 / det;
-  m.i11 = m.m00 / det;
+  const double inv_det = 1.0 / det;
+  m.i00 = m.m11 * inv_det;
+  m.i01 = -m.m01 * inv_det;
+  m.i11 = m.m00 * inv_det;
   return m;
 }
 
-// Where the links are: their unit axes (angle 0 points along +y) and joint 1.
+// Where the links are: their unit axes (angle 0 points along +y), joint 1,
+// and the sine and cosine of q1 (the mass matrix and Coriolis terms need them).
 struct ArmPose {
   double ux[2], uy[2];
   double jx, jy;
+  double sin_q1, cos_q1;
 };
 
-ArmPose arm_pose(double q0, double q1) {
+// Link 1's axis comes from the angle-sum identities: two sincos a pose.
+ArmPose pose_from_trig(const double* trig) {
+  const double s0 = trig[0], c0 = trig[1], s1 = trig[2], c1 = trig[3];
   ArmPose pose;
-  pose.ux[0] = -std::sin(q0);
-  pose.uy[0] = std::cos(q0);
-  pose.ux[1] = -std::sin(q0 + q1);
-  pose.uy[1] = std::cos(q0 + q1);
+  pose.ux[0] = -s0;
+  pose.uy[0] = c0;
+  pose.ux[1] = -(s0 * c1 + c0 * s1);
+  pose.uy[1] = c0 * c1 - s0 * s1;
   pose.jx = kBaseX + kJointSpacing * pose.ux[0];
   pose.jy = kBaseY + kJointSpacing * pose.uy[0];
+  pose.sin_q1 = s1;
+  pose.cos_q1 = c1;
   return pose;
+}
+
+ArmPose arm_pose(double q0, double q1) {
+  double trig[4];
+  sincos(q0, &trig[0], &trig[1]);
+  sincos(q1, &trig[2], &trig[3]);
+  return pose_from_trig(trig);
+}
+
+// The pose at (q0, q1), from a table's `cache` (q0, q1, sin q0, cos q0,
+// sin q1, cos q1) when its angles have not moved since: the position
+// correction computes the pose a step ends at, the next step starts there.
+ArmPose cached_arm_pose(double q0, double q1, double* cache) {
+  if (cache[0] != q0 || cache[1] != q1) {
+    cache[0] = q0;
+    cache[1] = q1;
+    sincos(q0, &cache[2], &cache[3]);
+    sincos(q1, &cache[4], &cache[5]);
+  }
+  return pose_from_trig(cache + 2);
 }
 
 double joint_x(const ArmPose& pose, int link) { return link == 0 ? kBaseX : pose.jx; }
@@ -156,8 +195,9 @@ Contact ball_link_contact(const ArmPose& pose, int link, double bx, double by) {
   } else {
     const double ea = a - std::clamp(a, lo, hi), el = l - std::clamp(l, -kHalfWidth, kHalfWidth);
     distance = length(ea, el);
-    na = ea / distance;
-    nl = el / distance;
+    const double inv_distance = 1.0 / distance;
+    na = ea * inv_distance;
+    nl = el * inv_distance;
   }
   Contact c;
   c.s = distance - (kBallR + kSkin);
@@ -179,13 +219,27 @@ Contact ball_wall_contact(int wall, double bx, double by) {
   return c;
 }
 
+// The four corners of link 1's core box.
+struct Corners {
+  double x[4], y[4];
+};
+
+Corners link1_corners(const ArmPose& pose) {
+  Corners corners;
+  for (int corner = 0; corner < 4; ++corner) {
+    const double a = corner < 2 ? kAxialLow[1] : kAxialHigh[1];
+    const double l = corner % 2 == 0 ? -kHalfWidth : kHalfWidth;
+    corners.x[corner] = pose.jx + a * pose.ux[1] + l * pose.uy[1];
+    corners.y[corner] = pose.jy + a * pose.uy[1] - l * pose.ux[1];
+  }
+  return corners;
+}
+
 // Corner k (0..3) of link 1's core box against a wall; both skins count.
-Contact corner_wall_contact(const ArmPose& pose, int corner, int wall) {
-  const double a = corner < 2 ? kAxialLow[1] : kAxialHigh[1];
-  const double l = corner % 2 == 0 ? -kHalfWidth : kHalfWidth;
+Contact corner_wall_contact(const Corners& corners, int corner, int wall) {
   Contact c;
-  c.px = pose.jx + a * pose.ux[1] + l * pose.uy[1];
-  c.py = pose.jy + a * pose.uy[1] - l * pose.ux[1];
+  c.px = corners.x[corner];
+  c.py = corners.y[corner];
   const Wall& w = kWalls[wall];
   c.s = w.nx * c.px + w.ny * c.py - w.offset - 2 * kSkin;
   c.nx = w.nx;
@@ -214,6 +268,10 @@ struct Row {
   double impulse;
   int slot;
   bool friction;
+  // Which velocities the row sees: motors, limits and link-wall corners only
+  // the arm's, ball-wall contacts only the ball's. The sweep skips the rest,
+  // which shortens its chain of dependent additions.
+  enum Reach { arm_and_ball, arm_only, ball_only } reach;
 };
 
 constexpr int kMaxRows = 2 + 4 + 2 * (4 + 2 + 3 * 4);
@@ -234,12 +292,13 @@ struct Solver {
     r.jb[2] = jb[2];
     r.wq[0] = mass->i00 * jq[0] + mass->i01 * jq[1];
     r.wq[1] = mass->i01 * jq[0] + mass->i11 * jq[1];
-    r.wb[0] = jb[0] / kBallMass;
-    r.wb[1] = jb[1] / kBallMass;
-    r.wb[2] = jb[2] / kBallInertia;
-    const double k = jq[0] * r.wq[0] + jq[1] * r.wq[1] + (jb[0] * jb[0] + jb[1] * jb[1]) / kBallMass +
-                     jb[2] * jb[2] / kBallInertia;
+    r.wb[0] = jb[0] * kInvBallMass;
+    r.wb[1] = jb[1] * kInvBallMass;
+    r.wb[2] = jb[2] * kInvBallInertia;
+    const double k = jq[0] * r.wq[0] + jq[1] * r.wq[1] + jb[0] * r.wb[0] + jb[1] * r.wb[1] + jb[2] * r.wb[2];
     r.mass = 1.0 / k;
+    const bool no_arm = jq[0] == 0.0 && jq[1] == 0.0, no_ball = jb[0] == 0.0 && jb[1] == 0.0 && jb[2] == 0.0;
+    r.reach = no_ball ? Row::arm_only : (no_arm ? Row::ball_only : Row::arm_and_ball);
     r.slot = slot;
     return r;
   }
@@ -255,23 +314,129 @@ struct Solver {
     v.spin += r.wb[2] * impulse;
   }
 
+  // One Gauss-Seidel sweep over the rows; returns the largest impulse change.
+  double sweep(Velocity& v) {
+    Velocity u = v;  // a local copy stays in registers: v might alias the rows
+    double largest = 0.0;
+    for (int r = 0; r < count; ++r) {
+      Row& row = rows[r];
+      if (row.friction) row.hi = row.mu * rows[r + 1].impulse, row.lo = -row.hi;
+      double speed;
+      if (row.reach == Row::arm_only)
+        speed = row.jq[0] * u.dq[0] + row.jq[1] * u.dq[1];
+      else if (row.reach == Row::ball_only)
+        speed = row.jb[0] * u.vx + row.jb[1] * u.vy + row.jb[2] * u.spin;
+      else
+        speed = velocity(row, u);
+      const double lambda = -row.mass * (speed - row.target);
+      const double accumulated = std::clamp(row.impulse + lambda, row.lo, row.hi);
+      const double change = accumulated - row.impulse;
+      if (row.reach != Row::ball_only) {
+        u.dq[0] += row.wq[0] * change;
+        u.dq[1] += row.wq[1] * change;
+      }
+      if (row.reach != Row::arm_only) {
+        u.vx += row.wb[0] * change;
+        u.vy += row.wb[1] * change;
+        u.spin += row.wb[2] * change;
+      }
+      row.impulse = accumulated;
+      largest = std::max(largest, std::abs(change));
+    }
+    v = u;
+    return largest;
+  }
+
+  // Newton's step on the active set the sweeps have found: the rows strictly
+  // inside their bounds are solved together exactly, the others held at
+  // their bounds (a friction row at its bound follows its normal's impulse).
+  // Pinches and arms pressed against a wall couple their rows so strongly
+  // that sweeps alone crawl there. Taken only if every impulse stays within
+  // its bounds; the next sweep then confirms it or goes on from it.
+  void active_set_step(Velocity& v) {
+    int free_rows[kMaxRows];
+    double follow[kMaxRows];  // of a free normal row: +-mu if its friction row sits at a bound
+    int n = 0;
+    Velocity base = v;  // v with the following friction rows already at their new bound
+    for (int r = 0; r < count; ++r) follow[r] = 0.0;
+    for (int r = 0; r < count; ++r) {
+      const Row& row = rows[r];
+      if (row.impulse > row.lo && row.impulse < row.hi) {
+        free_rows[n++] = r;
+        continue;
+      }
+      const Row* normal = row.friction ? &rows[r + 1] : nullptr;
+      if (normal == nullptr || !(normal->impulse > 0.0) || row.hi <= 0.0) continue;
+      const double sign = row.impulse == row.hi ? 1.0 : -1.0;
+      follow[r + 1] = sign * row.mu;
+      apply(row, sign * row.mu * normal->impulse - row.impulse, base);
+    }
+    if (n == 0) return;
+    // A delta = b over the free rows; columns carry their following friction row.
+    double a[kMaxRows][kMaxRows + 1];
+    for (int c = 0; c < n; ++c) {
+      const int j = free_rows[c];
+      const Row& col = rows[j];
+      const double f = follow[j];
+      const Row& t = rows[j > 0 ? j - 1 : j];
+      const double w[5] = {col.wq[0] + f * t.wq[0], col.wq[1] + f * t.wq[1], col.wb[0] + f * t.wb[0],
+                           col.wb[1] + f * t.wb[1], col.wb[2] + f * t.wb[2]};
+      for (int e = 0; e < n; ++e) {
+        const Row& row = rows[free_rows[e]];
+        a[e][c] = row.jq[0] * w[0] + row.jq[1] * w[1] + row.jb[0] * w[2] + row.jb[1] * w[3] + row.jb[2] * w[4];
+      }
+    }
+    for (int e = 0; e < n; ++e) {
+      const Row& row = rows[free_rows[e]];
+      a[e][n] = row.target - velocity(row, base);
+      // Redundant rows (two corners flat on a wall) make A singular; a
+      // tiny ridge picks one of the equivalent impulse splits.
+      a[e][e] *= 1.0 + 1e-9;
+    }
+    for (int c = 0; c < n; ++c) {
+      int pivot = c;
+      for (int e = c + 1; e < n; ++e)
+        if (std::abs(a[e][c]) > std::abs(a[pivot][c])) pivot = e;
+      if (!(std::abs(a[pivot][c]) > 1e-300)) return;
+      if (pivot != c)
+        for (int k = c; k <= n; ++k) std::swap(a[c][k], a[pivot][k]);
+      for (int e = c + 1; e < n; ++e) {
+        const double factor = a[e][c] / a[c][c];
+        for (int k = c; k <= n; ++k) a[e][k] -= factor * a[c][k];
+      }
+    }
+    double impulse[kMaxRows];
+    for (int r = 0; r < count; ++r) impulse[r] = rows[r].impulse;
+    for (int c = n - 1; c >= 0; --c) {
+      double sum = a[c][n];
+      for (int k = c + 1; k < n; ++k) sum -= a[c][k] * (impulse[free_rows[k]] - rows[free_rows[k]].impulse);
+      impulse[free_rows[c]] = rows[free_rows[c]].impulse + sum / a[c][c];
+    }
+    for (int r = 0; r < count; ++r)
+      if (follow[r] != 0.0) impulse[r - 1] = follow[r] * impulse[r];
+    // Within bounds (to the convergence tolerance), or not taken at all.
+    for (int r = 0; r < count; ++r) {
+      const Row& row = rows[r];
+      const double lo = row.friction ? -row.mu * impulse[r + 1] : row.lo;
+      const double hi = row.friction ? row.mu * impulse[r + 1] : row.hi;
+      if (!(impulse[r] >= lo - kConverged && impulse[r] <= hi + kConverged)) return;
+    }
+    for (int r = 0; r < count; ++r) {
+      Row& row = rows[r];
+      if (row.friction) row.hi = row.mu * std::max(impulse[r + 1], 0.0), row.lo = -row.hi;
+      const double accumulated = std::clamp(impulse[r], row.lo, row.hi);
+      apply(row, accumulated - row.impulse, v);
+      row.impulse = accumulated;
+    }
+  }
+
   void solve(Velocity& v) {
     for (int r = 0; r < count; ++r) apply(rows[r], rows[r].impulse, v);  // warm start
     for (int iteration = 0; iteration < kSolverIterations; ++iteration) {
-      double largest = 0.0;
-      for (int r = 0; r < count; ++r) {
-        Row& row = rows[r];
-        if (row.friction) row.hi = row.mu * rows[r + 1].impulse, row.lo = -row.hi;
-        const double lambda = -row.mass * (velocity(row, v) - row.target);
-        const double accumulated = std::clamp(row.impulse + lambda, row.lo, row.hi);
-        const double change = accumulated - row.impulse;
-        apply(row, change, v);
-        row.impulse = accumulated;
-        largest = std::max(largest, std::abs(change));
-      }
       // Resting and pinned contacts start from last step's impulses and
       // converge at once: stop when no impulse moves any more.
-      if (largest < kConverged) return;
+      if (sweep(v) < kConverged) return;
+      if (kActiveSetSweeps >> iteration & 1u) active_set_step(v);
     }
   }
 };
@@ -350,15 +515,15 @@ double resolve_impact(const ImpactContact* contacts, int count, FreeBody body, d
     const double im = p.with_body ? body.inv_mass : 0.0, ii = p.with_body ? body.inv_inertia : 0.0;
     const double rn_b = cross(p.rbx, p.rby, p.nx, p.ny), rt_b = cross(p.rbx, p.rby, p.tx, p.ty);
     const double rn_k = cross(p.rkx, p.rky, p.nx, p.ny), rt_k = cross(p.rkx, p.rky, p.tx, p.ty);
-    p.mass_n = 1.0 / (1.0 / kBallMass + rn_b * rn_b / kBallInertia + im + ii * rn_k * rn_k);
-    p.mass_t = 1.0 / (1.0 / kBallMass + rt_b * rt_b / kBallInertia + im + ii * rt_k * rt_k);
+    p.mass_n = 1.0 / (kInvBallMass + rn_b * rn_b * kInvBallInertia + im + ii * rn_k * rn_k);
+    p.mass_t = 1.0 / (kInvBallMass + rt_b * rt_b * kInvBallInertia + im + ii * rt_k * rt_k);
     p.target = restitution_target(relative(p, p.nx, p.ny));
   }
   const double w0 = body.w;
   auto apply = [&](const Pair& p, double px, double py) {
-    vx += px / kBallMass;
-    vy += py / kBallMass;
-    spin += cross(p.rbx, p.rby, px, py) / kBallInertia;
+    vx += px * kInvBallMass;
+    vy += py * kInvBallMass;
+    spin += cross(p.rbx, p.rby, px, py) * kInvBallInertia;
     if (!p.with_body) return;
     body.vx -= px * body.inv_mass;
     body.vy -= py * body.inv_mass;
@@ -394,24 +559,24 @@ struct Table {
 // a fresh overlap is its time of impact's business) back to one slop of
 // penetration (Baumgarte), joints back inside their limits, until all are
 // within tolerance.
-void correct_positions(Table& t, unsigned manifolds) {
+void correct_positions(Table& t, unsigned manifolds, double* pose_cache) {
   auto has = [&](int slot) { return (manifolds >> slot & 1u) != 0; };
   for (int iteration = 0; iteration < kMaxPositionIterations; ++iteration) {
-    const ArmPose pose = arm_pose(t.q[0], t.q[1]);
-    const ArmMass m = arm_mass(t.q[1]);
+    const ArmPose pose = cached_arm_pose(t.q[0], t.q[1], pose_cache);
+    const ArmMass m = arm_mass(pose.cos_q1);
     double deepest = 0.0;
     bool limits_ok = true;
     auto push = [&](const Contact& c, const double* jq, double ball_weight) {
       deepest = std::min(deepest, c.s);
       const double C = std::clamp(kBaumgarte * (c.s + kSlop), -kMaxCorrection, 0.0);
       const double wq0 = m.i00 * jq[0] + m.i01 * jq[1], wq1 = m.i01 * jq[0] + m.i11 * jq[1];
-      const double k = jq[0] * wq0 + jq[1] * wq1 + ball_weight / kBallMass;
+      const double k = jq[0] * wq0 + jq[1] * wq1 + ball_weight * kInvBallMass;
       if (C == 0.0 || k == 0.0) return;
       const double lambda = -C / k;
       t.q[0] += wq0 * lambda;
       t.q[1] += wq1 * lambda;
-      t.bx += ball_weight * c.nx * lambda / kBallMass;
-      t.by += ball_weight * c.ny * lambda / kBallMass;
+      t.bx += ball_weight * c.nx * lambda * kInvBallMass;
+      t.by += ball_weight * c.ny * lambda * kInvBallMass;
     };
     const double none[2] = {0, 0};
     for (int wall = 0; wall < 4; ++wall) {
@@ -429,10 +594,11 @@ void correct_positions(Table& t, unsigned manifolds) {
       jq[1] = -jq[1];
       push(c, jq, 1.0);
     }
+    const Corners corners = link1_corners(pose);
     for (int wall = 0; wall < kLinkWalls; ++wall)
       for (int corner = 0; corner < 4; ++corner) {
         if (!has(kCornerSlot + 4 * wall + corner)) continue;
-        const Contact c = corner_wall_contact(pose, corner, wall);
+        const Contact c = corner_wall_contact(corners, corner, wall);
         if (c.s >= 0) continue;
         double jq[2];
         point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq);
@@ -462,15 +628,18 @@ struct Sweep {
 };
 
 // Earliest fraction of the sweep at which the ball reaches the impact depth
-// against link k, by conservative advancement; > 1 if it does not.
-double link_impact_time(const Sweep& sweep, int link) {
+// against link k, by conservative advancement from the separation `s_from`
+// at the sweep's start; > 1 if it does not.
+double link_impact_time(const Sweep& sweep, int link, double s_from) {
   const double moved = length(sweep.b_to[0] - sweep.b_from[0], sweep.b_to[1] - sweep.b_from[1]);
   const double d0 = std::abs(sweep.q_to[0] - sweep.q_from[0]), d1 = std::abs(sweep.q_to[1] - sweep.q_from[1]);
   const double rate = moved + d0 * kReachFromBase[link] + (link == 1 ? d1 * kLink1Reach : 0.0);
   double f = 0.0;
   for (int step = 0; step < kMaxAdvancementSteps; ++step) {
-    const ArmPose pose = arm_pose(sweep.q_at(0, f), sweep.q_at(1, f));
-    const double s = ball_link_contact(pose, link, sweep.ball_at(0, f), sweep.ball_at(1, f)).s;
+    const double s = step == 0 ? s_from
+                               : ball_link_contact(arm_pose(sweep.q_at(0, f), sweep.q_at(1, f)), link,
+                                                   sweep.ball_at(0, f), sweep.ball_at(1, f))
+                                     .s;
     if (s < kImpactSeparation + kImpactTolerance) return step == 0 ? 2.0 : f;  // already that deep: no impact
     if (rate <= 0.0) return 2.0;
     f += (s - kImpactSeparation) / rate;
@@ -521,7 +690,8 @@ bool joint_only(Table& t, const ArmMass& m, const double* motor, Solver& solver)
 SoaTable::SoaTable(std::size_t count)
     : q0_(count), q1_(count), dq0_(count), dq1_(count), ball_x_(count), ball_y_(count), ball_vx_(count),
       ball_vy_(count), ball_spin_(count), knock0_(count), knock1_(count) {
-  for (auto& slot : warm_) slot.assign(count, 0.0);
+  warm_.assign(count * 2 * kSlots, 0.0);
+  pose_cache_.assign(count * kPoseCacheSize, NAN);
   reset();
 }
 
@@ -557,7 +727,7 @@ void SoaTable::set_state(std::size_t i, const SoaTableState& s) {
   ball_vy_[i] = s.ball_vy;
   ball_spin_[i] = s.ball_spin;
   knock0_[i] = knock1_[i] = 0.0;
-  for (auto& slot : warm_) slot[i] = 0.0;
+  std::fill(&warm_[i * 2 * kSlots], &warm_[(i + 1) * 2 * kSlots], 0.0);
 }
 
 void SoaTable::observe(std::size_t i, double* observation) const {
@@ -573,12 +743,13 @@ void SoaTable::step(std::size_t i, const double* actions) {
   Table t{{q0_[i], q1_[i]}, {{dq0_[i], dq1_[i]}, ball_vx_[i], ball_vy_[i], ball_spin_[i]}, ball_x_[i], ball_y_[i]};
   const Table start = t;
   const double h = kStep;
-  const ArmPose pose = arm_pose(t.q[0], t.q[1]);
-  const ArmMass m = arm_mass(t.q[1]);
+  double* const pose_cache = &pose_cache_[i * kPoseCacheSize];
+  const ArmPose pose = cached_arm_pose(t.q[0], t.q[1], pose_cache);
+  const ArmMass m = arm_mass(pose.cos_q1);
 
   // Free motion: Coriolis and centrifugal torques on the arm, damping on the ball (Box2D's 1/(1 + h c)).
   {
-    const double g = kLinkMass[1] * kJointSpacing * kLink1Centre * std::sin(t.q[1]);
+    const double g = kLinkMass[1] * kJointSpacing * kLink1Centre * pose.sin_q1;
     const double c0 = -g * (2 * t.v.dq[0] * t.v.dq[1] + t.v.dq[1] * t.v.dq[1]), c1 = g * t.v.dq[0] * t.v.dq[0];
     t.v.dq[0] -= h * (m.i00 * c0 + m.i01 * c1);
     t.v.dq[1] -= h * (m.i01 * c0 + m.i11 * c1);
@@ -587,11 +758,11 @@ void SoaTable::step(std::size_t i, const double* actions) {
     t.v.spin *= 1.0 / (1.0 + h * kBallAngularDamping);
   }
 
+  // This table's impulses of last step, taken; the rows solved now put theirs back.
+  double* const kept = &warm_[i * 2 * kSlots];
   double warm[2 * kSlots];
-  for (int s = 0; s < 2 * kSlots; ++s) {
-    warm[s] = warm_[s][i];
-    warm_[s][i] = 0.0;
-  }
+  std::copy(kept, kept + 2 * kSlots, warm);
+  std::fill(kept, kept + 2 * kSlots, 0.0);
   Solver solver;
   solver.mass = &m;
   const double motor[2] = {motor_speed(actions[0]), motor_speed(actions[1])};
@@ -622,6 +793,13 @@ void SoaTable::step(std::size_t i, const double* actions) {
   unsigned manifolds = 0;
   const int joint_rows = solver.count;
   for (int link = 0; link < 2; ++link) {
+    const double centre = link == 0 ? kLink0Centre : kLink1Centre;
+    const double dx = t.bx - (joint_x(pose, link) + centre * pose.ux[link]);
+    const double dy = t.by - (joint_y(pose, link) + centre * pose.uy[link]);
+    if (dx * dx + dy * dy > kFarDistance * kFarDistance) {
+      ball_link_s[link] = kFarSeparation;
+      continue;
+    }
     const Contact c = ball_link_contact(pose, link, t.bx, t.by);
     ball_link_s[link] = c.s;
     if (c.s >= 0) continue;
@@ -633,9 +811,10 @@ void SoaTable::step(std::size_t i, const double* actions) {
                 kBallLinkSlot + link, warm);
     manifolds |= 1u << (kBallLinkSlot + link);
   }
+  const Corners corners = link1_corners(pose);
   for (int wall = 0; wall < kLinkWalls; ++wall)
     for (int corner = 0; corner < 4; ++corner) {
-      const Contact c = corner_wall_contact(pose, corner, wall);
+      const Contact c = corner_wall_contact(corners, corner, wall);
       if (c.s >= kLinkSpeculativeMargin) continue;
       double jq_n[2], jq_t[2];
       const double none[3] = {0, 0, 0};
@@ -669,7 +848,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
   }
   for (int r = 0; r < solver.count; ++r) {
     const Row& row = solver.rows[r];
-    warm_[2 * row.slot + (row.friction ? 1 : 0)][i] = row.impulse;
+    kept[2 * row.slot + (row.friction ? 1 : 0)] = row.impulse;
   }
 
   t.q[0] += h * t.v.dq[0];
@@ -679,7 +858,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
 
   const bool outside_limits = t.q[0] < kLimits[0].lower || t.q[0] > kLimits[0].upper ||
                               t.q[1] < kLimits[1].lower || t.q[1] > kLimits[1].upper;
-  if (manifolds != 0 || outside_limits) correct_positions(t, manifolds);
+  if (manifolds != 0 || outside_limits) correct_positions(t, manifolds, pose_cache);
 
   // Continuous collision of the ball (a bullet): the first time in the
   // step it would sink to the impact depth into a wall or a link, it is put
@@ -698,14 +877,15 @@ void SoaTable::step(std::size_t i, const double* actions) {
       const double f = (from - kImpactSeparation) / (from - to);
       if (f < first) first = f, hit = wall;
     }
-    const double moved = length(sweep.b_to[0] - sweep.b_from[0], sweep.b_to[1] - sweep.b_from[1]);
-    const double sd0 = std::abs(sweep.q_to[0] - sweep.q_from[0]), sd1 = std::abs(sweep.q_to[1] - sweep.q_from[1]);
+    // The first sweep starts where the step did: its separations are known.
+    double s_from[2] = {ball_link_s[0], ball_link_s[1]};
+    if (impact > 0) {
+      const ArmPose from = arm_pose(sweep.q_from[0], sweep.q_from[1]);
+      for (int link = 0; link < 2; ++link)
+        s_from[link] = ball_link_contact(from, link, sweep.b_from[0], sweep.b_from[1]).s;
+    }
     for (int link = 0; link < 2; ++link) {
-      // The first sweep starts where the step did: its separations are known.
-      if (impact == 0 && ball_link_s[link] - (moved + sd0 * kReachFromBase[link] + (link == 1 ? sd1 * kLink1Reach : 0.0)) >=
-                             kImpactSeparation + kImpactTolerance)
-        continue;
-      const double f = link_impact_time(sweep, link);
+      const double f = link_impact_time(sweep, link, s_from[link]);
       if (f < first) first = f, hit = 4 + link;
     }
     if (hit < 0) break;

@@ -5,14 +5,14 @@
 //
 // The arm lives in joint space (q, dq): its two revolute joints hold exactly,
 // so only the motors, the limits and the contacts are constraint rows, solved
-// by sequential impulses with the arm's 2x2 mass matrix. The ball is a free
+// by sequential impulses with the arm's 2x2 mass matrix, the first sweeps
+// followed by an exact solve on the active set they found. The ball is a free
 // disc (x, y, spin). Box2D's semantics that decide where the ball ends are
 // kept (slop, skin, restitution threshold, friction and restitution mixing,
 // damping, Baumgarte), and its continuous collision too: a bullet that would
 // sink deeper than 3 slops within a step is stopped at that depth and the
 // impact solved against the struck link as a free body, as Box2D's
 // time-of-impact sub-step does (its joints are not part of that sub-step).
-#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -51,7 +51,11 @@ class SoaTable {
   std::vector<double> ball_x_, ball_y_, ball_vx_, ball_vy_, ball_spin_;
   // Joint-speed offsets Box2D reports after a time-of-impact knock-back.
   std::vector<double> knock0_, knock1_;
-  std::array<std::vector<double>, 2 * kSlots> warm_;  // [2 slot + tangent][individual]
+  // [individual][2 slot + tangent]: a step reads and rewrites one table's block.
+  std::vector<double> warm_;
+  // [individual][q0, q1, sin q0, cos q0, sin q1, cos q1]: the last pose computed.
+  static constexpr int kPoseCacheSize = 6;
+  std::vector<double> pose_cache_;
 };
 
 }  // namespace serene::curling
