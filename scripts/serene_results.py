@@ -92,7 +92,7 @@ def summary_markdown(rows):
         cells = [row["task"], row["algorithm"], str(row["runs"]), "%.3f ± %.3f" % row["coverage"],
                  "%.3f ± %.3f" % row["archive_coverage"]]
         cells += ["%.3f ± %.3f" % row["max_reward"][a] if a < len(row["max_reward"]) else "" for a in range(areas)]
-        cells += ["%.0f" % row["evals_per_second"]]
+        cells += ["%.0f" % row["evals_per_second"] if row["evals_per_second"] >= 10 else "%.2f" % row["evals_per_second"]]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
