@@ -19,17 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 using serene::testing::folder_contents;
 using serene::testing::folder_snapshot;
+using serene::testing::occurrences;
 using serene::testing::Result;
 using serene::testing::slurp;
 
 // Two algorithms x two seeds on the arm at a small budget: about a second.
 const std::string kTinyGrid = "--tasks redarm --algos serene,ns --seeds 1-2 --budget 2000";
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 class CampaignBinary : public serene::testing::TaskBinaryTest {
  protected:
@@ -58,7 +53,7 @@ TEST_F(CampaignBinary, BadFlagsGiveOneLineErrors) {
 TEST_F(CampaignBinary, TinyCampaignWritesRunFoldersThenSkipsThemUntouched) {
   const Result first = run(kTinyGrid + " --out " + out("c"));
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  EXPECT_EQ(count(first.out, ": done in "), 4u) << first.out;
+  EXPECT_EQ(occurrences(first.out, ": done in "), 4u) << first.out;
   EXPECT_NE(first.out.find("[4/4] "), std::string::npos) << first.out;
   for (const char* algorithm : {"serene", "ns"})
     for (const char* seed : {"seed_1", "seed_2"}) {
@@ -77,8 +72,8 @@ TEST_F(CampaignBinary, TinyCampaignWritesRunFoldersThenSkipsThemUntouched) {
   const auto before = folder_snapshot(dir_ / "c");
   const Result second = run(kTinyGrid + " --out " + out("c"));
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  EXPECT_EQ(count(second.out, "complete, skipped"), 4u) << second.out;
-  EXPECT_EQ(count(second.out, ": done in "), 0u) << second.out;
+  EXPECT_EQ(occurrences(second.out, "complete, skipped"), 4u) << second.out;
+  EXPECT_EQ(occurrences(second.out, ": done in "), 0u) << second.out;
   const auto after = folder_snapshot(dir_ / "c");
   ASSERT_EQ(after.size(), before.size());
   for (const auto& [name, state] : before) {
@@ -98,7 +93,7 @@ TEST_F(CampaignBinary, PartialRunIsRedoneAndEndsIdentical) {
 
   const Result again = run(kTinyGrid + " --out " + out("c"));
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(count(again.out, "complete, skipped"), 3u) << again.out;
+  EXPECT_EQ(occurrences(again.out, "complete, skipped"), 3u) << again.out;
   EXPECT_NE(again.out.find("redarm serene seed 2: restarted, done in "), std::string::npos) << again.out;
   EXPECT_EQ(folder_contents(dir_ / "c", ".csv"), reference);
   EXPECT_TRUE(fs::exists(broken / "summary.json"));
@@ -137,7 +132,7 @@ TEST_F(CampaignBinary, FailedRunStopsTheCampaignWithItsError) {
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("serene_redarm: error: "), std::string::npos) << result.err;
   EXPECT_NE(result.out.find("[1/3] redarm ns seed 1: failed (exit 2)"), std::string::npos) << result.out;
-  EXPECT_EQ(count(result.out, "failed"), 1u) << "no run starts after a failure: " << result.out;
+  EXPECT_EQ(occurrences(result.out, "failed"), 1u) << "no run starts after a failure: " << result.out;
 }
 
 TEST_F(CampaignBinary, InterruptedCampaignResumesToTheSameResults) {

@@ -22,6 +22,7 @@ namespace fs = std::filesystem;
 using serene::testing::error_lines;
 using serene::testing::folder_contents;
 using serene::testing::folder_snapshot;
+using serene::testing::occurrences;
 using serene::testing::Result;
 using serene::testing::slurp;
 
@@ -29,12 +30,6 @@ using serene::testing::slurp;
 const std::string kTwoTasks = "--tasks redarm,hardmaze --algos serene,ns --seeds 1-2 --budget redarm=2000,hardmaze=200";
 // 4 checkpointed arm runs, long enough to be stopped midway.
 const std::string kCheckpointed = "--tasks redarm --algos ns,rnd --seeds 1-2 --budget 2000 --checkpoint-every 500";
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 class CampaignOverRanks : public serene::testing::TaskBinaryTest {
  protected:
@@ -80,13 +75,13 @@ TEST_F(CampaignOverRanks, TwoRanksWriteTheFoldersOfOneProcessThenOneProcessSkips
                           " is complete (8 runs over 2 ranks: 8 done, 0 skipped)");
   }
   EXPECT_EQ(run_lines, 8u) << spread.out;
-  EXPECT_EQ(count(spread.out, "[rank 0, "), 4u) << spread.out;
-  EXPECT_EQ(count(spread.out, "[rank 1, "), 4u) << spread.out;
+  EXPECT_EQ(occurrences(spread.out, "[rank 0, "), 4u) << spread.out;
+  EXPECT_EQ(occurrences(spread.out, "[rank 1, "), 4u) << spread.out;
 
   const auto before = folder_snapshot(folder("spread"));
   const Result again = one_process(kTwoTasks, "spread");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(count(again.out, "complete, skipped"), 8u) << again.out;
+  EXPECT_EQ(occurrences(again.out, "complete, skipped"), 8u) << again.out;
   const auto after = folder_snapshot(folder("spread"));
   ASSERT_EQ(after.size(), before.size());
   for (const auto& [name, state] : before)
@@ -166,7 +161,7 @@ TEST_F(CampaignOverRanks, AStoppedCampaignIsFinishedOnAnyRankCount) {
   const Result finished = one_process(kCheckpointed, "c");
   ASSERT_EQ(finished.exit_code, 0) << finished.err;
   EXPECT_NE(finished.out.find("redarm ns seed 1: complete, skipped"), std::string::npos) << finished.out;
-  EXPECT_LT(count(finished.out, "complete, skipped"), 4u) << "the killed campaign left no run to do: " << finished.out;
+  EXPECT_LT(occurrences(finished.out, "complete, skipped"), 4u) << "the killed campaign left no run to do: " << finished.out;
   expect_same_results("c", "reference");
 }
 

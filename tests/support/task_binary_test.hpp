@@ -30,6 +30,13 @@ inline std::string slurp(const fs::path& path) {
 
 inline std::string csv_header(const std::string& text) { return text.substr(0, text.find('\n')); }
 
+// How many times `what` occurs in `text` (overlaps counted).
+inline std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 // A fresh temporary folder per test and the binary under test.
 class TaskBinaryTest : public ::testing::Test {
  protected:
