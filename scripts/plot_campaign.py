@@ -122,12 +122,13 @@ def plot_budget_split(grid, runs, out):
     fig, axes = plt.subplots(1, len(tasks), figsize=(width * len(tasks), 3.8), squeeze=False)
     for ax, task in zip(axes[0], tasks):
         areas = areas_of(runs, task)
-        bars = [(a, budget_shares) for a in algorithms_of(grid, runs, task)]
+        # (label, algorithm, shares of one run) for each bar.
+        bars = [(a, a, budget_shares) for a in algorithms_of(grid, runs, task)]
         if (task, "serene") in runs:
-            bars.append(("serene\n(phases)", budget_shares_by_phase))
-        labels = [label for label, _ in bars]
-        shares = [[mean_std(list(parts))[0] for parts in
-                   zip(*[share(run, areas) for run in runs[(task, label.split("\n")[0])]])] for label, share in bars]
+            bars.append(("serene\n(phases)", "serene", budget_shares_by_phase))
+        labels = [label for label, _, _ in bars]
+        shares = [[mean_std(list(parts))[0] for parts in zip(*[share(run, areas) for run in runs[(task, algorithm)]])]
+                  for _, algorithm, share in bars]
         bottoms = [0.0] * len(bars)
         for p, part in enumerate(["exploration"] + ["area %d" % a for a in range(areas)]):
             heights = [bar[p] for bar in shares]
