@@ -31,21 +31,31 @@ double bipolar_sigmoid(double z) { return 2.0 / (1.0 + std::exp(-z)) - 1.0; }
 
 void Controller::forward(const double* genome, const double* observation, double* actions,
                          double* scratch) const {
-  const int width = shape_.max_width();
-  double* buffers[2] = {scratch, scratch + width};
-  const double* x = observation;
+  forward_batch(genome, 0, 1, observation, actions, scratch);
+}
+
+void Controller::forward_batch(const double* genomes, std::size_t genome_stride, std::size_t count,
+                               const double* observations, double* actions, double* scratch) const {
+  const std::size_t width = static_cast<std::size_t>(shape_.max_width());
+  double* buffers[2] = {scratch, scratch + count * width};
+  const double* x = observations;
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Layer& layer = layers_[l];
-    const double* w = genome + layer.offset;
-    const double bias = w[static_cast<std::size_t>(layer.in) * layer.out];
+    const std::size_t in = layer.in, out = layer.out;
     double* y = (l + 1 == layers_.size()) ? actions : buffers[l % 2];
-    // One register accumulator per output: acc = 0, += x[i] * W[i][j] in
-    // input order, + bias (for these small layers faster than sweeping rows).
-    for (int j = 0; j < layer.out; ++j) {
-      double acc = 0.0;
-      for (int i = 0; i < layer.in; ++i) acc += x[i] * w[static_cast<std::size_t>(i) * layer.out + j];
-      y[j] = bipolar_sigmoid(acc + bias);
+    for (std::size_t t = 0; t < count; ++t) {
+      const double* w = genomes + t * genome_stride + layer.offset;
+      const double bias = w[in * out];
+      const double* xt = x + t * in;
+      // One register accumulator per output: acc = 0, += x[i] * W[i][j] in
+      // input order, + bias (for these small layers faster than sweeping rows).
+      for (std::size_t j = 0; j < out; ++j) {
+        double acc = 0.0;
+        for (std::size_t i = 0; i < in; ++i) acc += xt[i] * w[i * out + j];
+        y[t * out + j] = acc + bias;
+      }
     }
+    for (std::size_t k = 0; k < count * out; ++k) y[k] = bipolar_sigmoid(y[k]);
     x = y;
   }
 }

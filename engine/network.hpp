@@ -27,14 +27,23 @@ class Controller {
 
   const NetworkShape& shape() const { return shape_; }
   std::size_t genome_size() const { return genome_size_; }
-  // Doubles of scratch that forward() needs.
-  std::size_t scratch_size() const { return 2 * static_cast<std::size_t>(shape_.max_width()); }
+  // Doubles of scratch that forward() needs, and forward_batch() for `count` individuals.
+  std::size_t scratch_size() const { return batch_scratch_size(1); }
+  std::size_t batch_scratch_size(std::size_t count) const {
+    return 2 * count * static_cast<std::size_t>(shape_.max_width());
+  }
 
   // actions[0..outputs) = network(genome, observation). The per-output sum
   // runs acc = 0; acc += x[i]*W[i][j] for i in order, then + bias, in double
   // (the order the golden data requires).
   void forward(const double* genome, const double* observation, double* actions,
                double* scratch) const;
+  // forward() for `count` individuals at once, bit for bit the same: genome t
+  // at genomes + t * genome_stride, observations and actions row after row.
+  // A layer's sums for all of them come first, then their activations: the
+  // exp calls no longer wait on each other, which is most of the gain.
+  void forward_batch(const double* genomes, std::size_t genome_stride, std::size_t count,
+                     const double* observations, double* actions, double* scratch) const;
 
  private:
   struct Layer {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "engine/network.hpp"
@@ -56,6 +57,30 @@ TEST(Controller, SumsFromZeroInInputOrderThenAddsTheBias) {
   controller.forward(genome.data(), x, &y, scratch.data());
   EXPECT_EQ(y, hand_activation(hand_activation(0.0)));
   EXPECT_EQ(bipolar_sigmoid(0.0), 0.0);
+}
+
+TEST(Controller, ABatchGivesEachIndividualExactlyItsOwnForward) {
+  // Genomes in a padded matrix (stride > genome size), observations and
+  // actions row after row: each individual's actions equal, bit for bit,
+  // the single forward of its own genome on its own observation.
+  const Controller controller(NetworkShape{6, 5, 3, 2});
+  const std::size_t count = 7, stride = controller.genome_size() + 3;
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> gene(0.0, 1.0);
+  std::vector<double> genomes(count * stride), observations(count * 6);
+  for (double& g : genomes) g = gene(rng);
+  for (double& o : observations) o = gene(rng);
+  std::vector<double> actions(count * 2), batch_scratch(controller.batch_scratch_size(count));
+  controller.forward_batch(genomes.data(), stride, count, observations.data(), actions.data(), batch_scratch.data());
+  std::vector<double> scratch(controller.scratch_size());
+  for (std::size_t t = 0; t < count; ++t) {
+    double alone[2];
+    controller.forward(&genomes[t * stride], &observations[t * 6], alone, scratch.data());
+    EXPECT_EQ(actions[2 * t], alone[0]) << "individual " << t;
+    EXPECT_EQ(actions[2 * t + 1], alone[1]) << "individual " << t;
+  }
+  // Distinct individuals really differ, so a mix-up could not go unseen.
+  EXPECT_NE(actions[0], actions[2]);
 }
 
 }  // namespace

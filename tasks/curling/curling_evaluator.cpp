@@ -85,18 +85,19 @@ template <class Tables>
 void CurlingEvaluator::run_slice(Tables& tables, const GenomeMatrix& genomes, std::size_t begin,
                                  Evaluations& out) const {
   const std::size_t count = tables.size();
-  std::vector<double> scratch(controller_.scratch_size());
+  std::vector<double> scratch(controller_.batch_scratch_size(count));
   std::vector<double> observations(count * kObservationSize);
-  double actions[2];
+  std::vector<double> actions(count * kActionSize);
   tables.reset();
   for (std::size_t i = 0; i < count; ++i) tables.observe(i, &observations[i * kObservationSize]);
-  for (int step = 0; step < settings_.episode_steps; ++step)
+  for (int step = 0; step < settings_.episode_steps; ++step) {
+    controller_.forward_batch(genomes.row(begin), genomes.genome_size(), count, observations.data(), actions.data(),
+                              scratch.data());
     for (std::size_t i = 0; i < count; ++i) {
-      double* observation = &observations[i * kObservationSize];
-      controller_.forward(genomes.row(begin + i), observation, actions, scratch.data());
-      tables.step(i, actions);
-      tables.observe(i, observation);
+      tables.step(i, &actions[i * kActionSize]);
+      tables.observe(i, &observations[i * kObservationSize]);
     }
+  }
   for (std::size_t i = 0; i < count; ++i) {
     const double* observation = &observations[i * kObservationSize];
     for (int k = 0; k < kObservationSize; ++k)

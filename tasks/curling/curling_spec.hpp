@@ -46,6 +46,7 @@ inline const std::vector<RewardArea> kRewardAreas{{0.8, 0.8, 0.4}, {0.8, -0.8, 0
 
 inline constexpr NetworkShape kNetwork{6, 5, 3, 2};
 constexpr int kObservationSize = 6;  // ball x, y (table frame), joint angles, joint speeds
+constexpr int kActionSize = 2;       // the two motor speeds
 constexpr double kBdLower = -1.35;
 constexpr double kBdUpper = 1.35;
 

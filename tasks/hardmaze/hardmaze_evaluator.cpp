@@ -35,15 +35,14 @@ void HardmazeEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) 
 void HardmazeEvaluator::run_slice(const GenomeMatrix& genomes, std::size_t begin, std::size_t end,
                                   Evaluations& out) const {
   MazeBatch robots(*map_, end - begin);
-  std::vector<double> scratch(controller_.scratch_size());
-  double observation[kObservationSize];
-  double actions[2];
+  const std::size_t count = robots.size();
+  std::vector<double> scratch(controller_.batch_scratch_size(count));
+  std::vector<double> observations(count * kObservationSize), actions(count * 2);
   for (int step = 0; step < settings_.episode_steps; ++step) {
-    for (std::size_t k = 0; k < robots.size(); ++k) {
-      robots.observe(k, observation);
-      controller_.forward(genomes.row(begin + k), observation, actions, scratch.data());
-      robots.step(k, actions);
-    }
+    for (std::size_t k = 0; k < count; ++k) robots.observe(k, &observations[k * kObservationSize]);
+    controller_.forward_batch(genomes.row(begin), genomes.genome_size(), count, observations.data(), actions.data(),
+                              scratch.data());
+    for (std::size_t k = 0; k < count; ++k) robots.step(k, &actions[k * 2]);
   }
   const double world = kWorldSize;
   for (std::size_t k = 0; k < robots.size(); ++k) {
