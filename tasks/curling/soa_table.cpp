@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "tasks/curling/curling_spec.hpp"
 
@@ -648,12 +649,82 @@ double link_impact_time(const Sweep& sweep, int link, double s_from) {
   return f;
 }
 
-// The step's joint rows alone (no contact): each joint goes to its motor
-// speed, or to its limit's speculative bound if the motor would cross it.
-// That is the solver's fixed point when a free joint's torque stays within
-// the motor's and a limited joint's motor pulls towards its limit (its limit
-// impulse then >= 0). Returns false, leaving t untouched, when it is not.
-bool joint_only(Table& t, const ArmMass& m, const double* motor, Solver& solver) {
+// Box2D 2.4's limits are speculative: the joint may close the gap to its
+// limit within the step, no more. Only near ones can bind, and get a row.
+bool limit_row_near(const double* q, int k, int side) {
+  const double gap = side == 0 ? q[k] - kLimits[k].lower : kLimits[k].upper - q[k];
+  return gap <= 0.1;
+}
+
+// The warm-start block of one table: the entries of last step are cleared
+// as this step's go in (a step touches a few of the 2 x kSlots).
+class WarmStart {
+ public:
+  WarmStart(double* kept, std::uint64_t& used) : kept_(kept), used_(used) {
+    for (std::uint64_t bits = used_; bits != 0; bits &= bits - 1) kept_[__builtin_ctzll(bits)] = 0.0;
+    used_ = 0;
+  }
+  void keep(int slot, bool tangent, double impulse) {
+    const int entry = 2 * slot + (tangent ? 1 : 0);
+    kept_[entry] = impulse;
+    used_ |= std::uint64_t{1} << entry;
+  }
+
+ private:
+  double* kept_;
+  std::uint64_t& used_;
+};
+
+// The motor rows, then the rows of the limits near enough to bind.
+void add_joint_rows(Solver& solver, const double* q, const double* motor, const double* warm) {
+  const double h = kStep;
+  for (int k = 0; k < 2; ++k) {
+    const double jq[2] = {k == 0 ? 1.0 : 0.0, k == 0 ? 0.0 : 1.0}, none[3] = {0, 0, 0};
+    Row& row = solver.add(jq, none, kMotorSlot + k);
+    row.target = motor[k];
+    row.hi = kMaxMotorTorque * h;
+    row.lo = -row.hi;
+    row.impulse = std::clamp(warm[2 * row.slot], row.lo, row.hi);
+  }
+  for (int k = 0; k < 2; ++k)
+    for (int side = 0; side < 2; ++side) {
+      if (!limit_row_near(q, k, side)) continue;
+      const double gap = side == 0 ? q[k] - kLimits[k].lower : kLimits[k].upper - q[k];
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const double jq[2] = {k == 0 ? sign : 0.0, k == 0 ? 0.0 : sign}, none[3] = {0, 0, 0};
+      Row& row = solver.add(jq, none, kLimitSlot + 2 * k + side);
+      row.target = -std::max(gap, 0.0) / h;
+      row.lo = 0;
+      row.hi = HUGE_VAL;
+      row.impulse = warm[2 * row.slot];
+    }
+}
+
+// The contacts of a step, in the order their rows are built: ball-link,
+// link 1 corner-wall, ball-wall.
+struct Touches {
+  static constexpr int kCorner = 2, kWall = -1;  // body: link 0 or 1 (ball-link), a corner, a wall (ball)
+  struct Touch {
+    Contact c;
+    int slot;
+    int body;
+  };
+  Touch list[2 + 3 * 4 + 4];
+  int count = 0;
+  unsigned slots = 0;  // bit `slot` for each
+  void add(const Contact& c, int slot, int body) {
+    list[count++] = {c, slot, body};
+    slots |= 1u << slot;
+  }
+};
+
+// The step's joints alone (no contact): each joint goes to its motor speed,
+// or to its limit's speculative bound if the motor would cross it. That is
+// the solver's fixed point when a free joint's torque stays within the
+// motor's and a limited joint's motor pulls towards its limit (its limit
+// impulse then >= 0). Returns false, leaving t and the warm start
+// untouched, when it is not.
+bool joint_only(Table& t, const ArmMass& m, const double* motor, double* kept, std::uint64_t& used) {
   const double h = kStep, cap = kMaxMotorTorque * h;
   double target[2];
   int clamped[2] = {0, 0};  // -1 at the lower bound, +1 at the upper
@@ -670,18 +741,21 @@ bool joint_only(Table& t, const ArmMass& m, const double* motor, Solver& solver)
     if (clamped[k] == 0 && std::abs(p[k]) > cap) return false;
     if (clamped[k] * p[k] > cap) return false;  // the limit would have to pull
   }
-  t.v.dq[0] = target[0];
-  t.v.dq[1] = target[1];
   // Impulses for warm starting: a limited joint's motor at full torque
   // towards its target, the limit taking the rest.
-  for (int r = 0; r < solver.count; ++r) {
-    Row& row = solver.rows[r];
-    const int k = row.jq[0] != 0.0 ? 0 : 1;
-    const bool motor_row = row.slot < kLimitSlot;
+  WarmStart store(kept, used);
+  for (int k = 0; k < 2; ++k) {
     const double motor_impulse = clamped[k] == 0 ? p[k] : -clamped[k] * cap;
-    if (motor_row) row.impulse = motor_impulse;
-    else row.impulse = (p[k] - motor_impulse) * row.jq[k] > 0 ? std::abs(p[k] - motor_impulse) : 0.0;
+    store.keep(kMotorSlot + k, false, motor_impulse);
+    for (int side = 0; side < 2; ++side) {
+      if (!limit_row_near(t.q, k, side)) continue;
+      const double sign = side == 0 ? 1.0 : -1.0;
+      store.keep(kLimitSlot + 2 * k + side, false,
+                 (p[k] - motor_impulse) * sign > 0 ? std::abs(p[k] - motor_impulse) : 0.0);
+    }
   }
+  t.v.dq[0] = target[0];
+  t.v.dq[1] = target[1];
   return true;
 }
 
@@ -691,6 +765,7 @@ SoaTable::SoaTable(std::size_t count)
     : q0_(count), q1_(count), dq0_(count), dq1_(count), ball_x_(count), ball_y_(count), ball_vx_(count),
       ball_vy_(count), ball_spin_(count), knock0_(count), knock1_(count) {
   warm_.assign(count * 2 * kSlots, 0.0);
+  warm_used_.assign(count, 0);
   pose_cache_.assign(count * kPoseCacheSize, NAN);
   reset();
 }
@@ -728,6 +803,7 @@ void SoaTable::set_state(std::size_t i, const SoaTableState& s) {
   ball_spin_[i] = s.ball_spin;
   knock0_[i] = knock1_[i] = 0.0;
   std::fill(&warm_[i * 2 * kSlots], &warm_[(i + 1) * 2 * kSlots], 0.0);
+  warm_used_[i] = 0;
 }
 
 void SoaTable::observe(std::size_t i, double* observation) const {
@@ -758,40 +834,16 @@ void SoaTable::step(std::size_t i, const double* actions) {
     t.v.spin *= 1.0 / (1.0 + h * kBallAngularDamping);
   }
 
-  // This table's impulses of last step, taken; the rows solved now put theirs back.
+  // This table's impulses of last step warm-start this step's rows; only the
+  // entries a step wrote are nonzero, and `used` says which.
   double* const kept = &warm_[i * 2 * kSlots];
-  double warm[2 * kSlots];
-  std::copy(kept, kept + 2 * kSlots, warm);
-  std::fill(kept, kept + 2 * kSlots, 0.0);
-  Solver solver;
-  solver.mass = &m;
+  std::uint64_t& used = warm_used_[i];
   const double motor[2] = {motor_speed(actions[0]), motor_speed(actions[1])};
-  for (int k = 0; k < 2; ++k) {
-    const double jq[2] = {k == 0 ? 1.0 : 0.0, k == 0 ? 0.0 : 1.0}, none[3] = {0, 0, 0};
-    Row& row = solver.add(jq, none, kMotorSlot + k);
-    row.target = motor[k];
-    row.hi = kMaxMotorTorque * h;
-    row.lo = -row.hi;
-    row.impulse = std::clamp(warm[2 * row.slot], row.lo, row.hi);
-  }
-  // Box2D 2.4's limits are speculative: the joint may close the gap to its
-  // limit within the step, no more. Only near ones can bind.
-  for (int k = 0; k < 2; ++k)
-    for (int side = 0; side < 2; ++side) {
-      const double gap = side == 0 ? t.q[k] - kLimits[k].lower : kLimits[k].upper - t.q[k];
-      if (gap > 0.1) continue;
-      const double sign = side == 0 ? 1.0 : -1.0;
-      const double jq[2] = {k == 0 ? sign : 0.0, k == 0 ? 0.0 : sign}, none[3] = {0, 0, 0};
-      Row& row = solver.add(jq, none, kLimitSlot + 2 * k + side);
-      row.target = -std::max(gap, 0.0) / h;
-      row.lo = 0;
-      row.hi = HUGE_VAL;
-      row.impulse = warm[2 * row.slot];
-    }
-  // Contacts touching at the start of the step (Box2D's manifolds).
+
+  // Contacts touching at the start of the step (Box2D's manifolds), found
+  // before any row is built: without them the joints alone decide the step.
   double ball_link_s[2];
-  unsigned manifolds = 0;
-  const int joint_rows = solver.count;
+  Touches touches;
   for (int link = 0; link < 2; ++link) {
     const double centre = link == 0 ? kLink0Centre : kLink1Centre;
     const double dx = t.bx - (joint_x(pose, link) + centre * pose.ux[link]);
@@ -802,54 +854,68 @@ void SoaTable::step(std::size_t i, const double* actions) {
     }
     const Contact c = ball_link_contact(pose, link, t.bx, t.by);
     ball_link_s[link] = c.s;
-    if (c.s >= 0) continue;
-    double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
-    ball_rows(pose, link, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
-    ball_rows(pose, link, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
-    const double approach = jq_n[0] * t.v.dq[0] + jq_n[1] * t.v.dq[1] + c.nx * t.v.vx + c.ny * t.v.vy;
-    add_contact(solver, jq_n, jb_n, jq_t, jb_t, kBallLinkFriction, restitution_target(approach),
-                kBallLinkSlot + link, warm);
-    manifolds |= 1u << (kBallLinkSlot + link);
+    if (c.s < 0) touches.add(c, kBallLinkSlot + link, link);
   }
   const Corners corners = link1_corners(pose);
-  for (int wall = 0; wall < kLinkWalls; ++wall)
+  for (int wall = 0; wall < kLinkWalls; ++wall) {
+    // One test a wall for the four corners: link 1 is near one wall at a time.
+    const Wall& w = kWalls[wall];
+    double nearest = HUGE_VAL;
+    for (int corner = 0; corner < 4; ++corner)
+      nearest = std::min(nearest, w.nx * corners.x[corner] + w.ny * corners.y[corner]);
+    if (nearest - w.offset - 2 * kSkin >= kLinkSpeculativeMargin) continue;
     for (int corner = 0; corner < 4; ++corner) {
       const Contact c = corner_wall_contact(corners, corner, wall);
-      if (c.s >= kLinkSpeculativeMargin) continue;
-      double jq_n[2], jq_t[2];
-      const double none[3] = {0, 0, 0};
-      point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq_n);
-      point_jacobian(pose, 1, c.px, c.py, -c.ny, c.nx, jq_t);
-      // Restitution 0; a corner may close its gap to one slop deep (where
-      // Box2D's position correction leaves it), no more.
-      add_contact(solver, jq_n, none, jq_t, none, kLinkWallFriction, -std::max(c.s + kSlop, 0.0) / h,
-                  kCornerSlot + 4 * wall + corner, warm);
-      manifolds |= 1u << (kCornerSlot + 4 * wall + corner);
+      if (c.s < kLinkSpeculativeMargin) touches.add(c, kCornerSlot + 4 * wall + corner, Touches::kCorner);
     }
+  }
   for (int wall = 0; wall < 4; ++wall) {
     const Contact c = ball_wall_contact(wall, t.bx, t.by);
-    if (c.s >= 0) continue;
-    double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
-    ball_rows(pose, -1, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
-    ball_rows(pose, -1, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
-    add_contact(solver, jq_n, jb_n, jq_t, jb_t, kBallWallFriction,
-                restitution_target(c.nx * t.v.vx + c.ny * t.v.vy), kBallWallSlot + wall, warm);
-    manifolds |= 1u << (kBallWallSlot + wall);
+    if (c.s < 0) touches.add(c, kBallWallSlot + wall, Touches::kWall);
   }
 
-  if (solver.count == joint_rows && !joint_only(t, m, motor, solver)) solver.solve(t.v);
-  if (solver.count > joint_rows) {
+  if (touches.count == 0 && joint_only(t, m, motor, kept, used)) {
+    // Done: the joints' fixed point, impulses kept.
+  } else {
+    Solver solver;
+    solver.mass = &m;
+    add_joint_rows(solver, t.q, motor, kept);
+    for (int k = 0; k < touches.count; ++k) {
+      const Touches::Touch& touch = touches.list[k];
+      const Contact& c = touch.c;
+      if (touch.body == Touches::kCorner) {
+        double jq_n[2], jq_t[2];
+        const double none[3] = {0, 0, 0};
+        point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq_n);
+        point_jacobian(pose, 1, c.px, c.py, -c.ny, c.nx, jq_t);
+        // Restitution 0; a corner may close its gap to one slop deep (where
+        // Box2D's position correction leaves it), no more.
+        add_contact(solver, jq_n, none, jq_t, none, kLinkWallFriction, -std::max(c.s + kSlop, 0.0) / h, touch.slot,
+                    kept);
+        continue;
+      }
+      const int link = touch.body == Touches::kWall ? -1 : touch.body;
+      double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
+      ball_rows(pose, link, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
+      ball_rows(pose, link, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
+      const double approach = jq_n[0] * t.v.dq[0] + jq_n[1] * t.v.dq[1] + c.nx * t.v.vx + c.ny * t.v.vy;
+      add_contact(solver, jq_n, jb_n, jq_t, jb_t, link < 0 ? kBallWallFriction : kBallLinkFriction,
+                  restitution_target(approach), touch.slot, kept);
+    }
     solver.solve(t.v);
     // A pinch (the ball squeezed between a link and a wall) may leave the
     // iterations short of convergence; the limits stay hard regardless.
-    for (int k = 0; k < 2; ++k)
-      t.v.dq[k] = std::clamp(t.v.dq[k], -std::max(t.q[k] - kLimits[k].lower, 0.0) / h,
-                             std::max(kLimits[k].upper - t.q[k], 0.0) / h);
+    if (touches.count > 0)
+      for (int k = 0; k < 2; ++k)
+        t.v.dq[k] = std::clamp(t.v.dq[k], -std::max(t.q[k] - kLimits[k].lower, 0.0) / h,
+                               std::max(kLimits[k].upper - t.q[k], 0.0) / h);
+    WarmStart store(kept, used);
+    for (int r = 0; r < solver.count; ++r) {
+      const Row& row = solver.rows[r];
+      store.keep(row.slot, row.friction, row.impulse);
+    }
   }
-  for (int r = 0; r < solver.count; ++r) {
-    const Row& row = solver.rows[r];
-    kept[2 * row.slot + (row.friction ? 1 : 0)] = row.impulse;
-  }
+  const unsigned manifolds = touches.slots;
 
   t.q[0] += h * t.v.dq[0];
   t.q[1] += h * t.v.dq[1];

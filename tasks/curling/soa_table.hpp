@@ -14,6 +14,7 @@
 // impact solved against the struck link as a free body, as Box2D's
 // time-of-impact sub-step does (its joints are not part of that sub-step).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace serene::curling {
@@ -53,6 +54,8 @@ class SoaTable {
   std::vector<double> knock0_, knock1_;
   // [individual][2 slot + tangent]: a step reads and rewrites one table's block.
   std::vector<double> warm_;
+  // [individual]: bit e set if warm_ entry e of its block may be nonzero.
+  std::vector<std::uint64_t> warm_used_;
   // [individual][q0, q1, sin q0, cos q0, sin q1, cos q1]: the last pose computed.
   static constexpr int kPoseCacheSize = 6;
   std::vector<double> pose_cache_;
