@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "tasks/curling/curling_spec.hpp"
 
@@ -97,6 +98,13 @@ constexpr int kLinkWalls = 3;
 constexpr int kMotorSlot = 0, kLimitSlot = 2, kBallWallSlot = 6, kBallLinkSlot = 10, kCornerSlot = 12;
 
 double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+// Bitwise equality: a step that reproduces its state bit for bit, zeros' signs included, is a fixed point.
+bool same_bits(double a, double b) {
+  std::uint64_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
 // Plain sqrt: no overflow to guard against here, and hypot is several times slower.
 double length(double x, double y) { return std::sqrt(x * x + y * y); }
 
@@ -656,23 +664,30 @@ bool limit_row_near(const double* q, int k, int side) {
   return gap <= 0.1;
 }
 
-// The warm-start block of one table: the entries of last step are cleared
-// as this step's go in (a step touches a few of the 2 x kSlots).
+// The warm-start block of one table: this step's impulses replace last
+// step's (a step touches a few of the 2 x kSlots entries, the others stay 0),
+// noting whether any entry changed.
 class WarmStart {
  public:
-  WarmStart(double* kept, std::uint64_t& used) : kept_(kept), used_(used) {
-    for (std::uint64_t bits = used_; bits != 0; bits &= bits - 1) kept_[__builtin_ctzll(bits)] = 0.0;
-    used_ = 0;
-  }
+  WarmStart(double* kept, std::uint64_t& used) : kept_(kept), used_(used), last_used_(used) { used_ = 0; }
   void keep(int slot, bool tangent, double impulse) {
     const int entry = 2 * slot + (tangent ? 1 : 0);
+    changed_ = changed_ || !same_bits(kept_[entry], impulse);
     kept_[entry] = impulse;
     used_ |= std::uint64_t{1} << entry;
+  }
+  // Clears the entries of last step that this one left out; true if the
+  // block is not what it was.
+  bool finish() {
+    for (std::uint64_t bits = last_used_ & ~used_; bits != 0; bits &= bits - 1) kept_[__builtin_ctzll(bits)] = 0.0;
+    return changed_ || used_ != last_used_;
   }
 
  private:
   double* kept_;
   std::uint64_t& used_;
+  const std::uint64_t last_used_;
+  bool changed_ = false;
 };
 
 // The motor rows, then the rows of the limits near enough to bind.
@@ -724,7 +739,7 @@ struct Touches {
 // motor's and a limited joint's motor pulls towards its limit (its limit
 // impulse then >= 0). Returns false, leaving t and the warm start
 // untouched, when it is not.
-bool joint_only(Table& t, const ArmMass& m, const double* motor, double* kept, std::uint64_t& used) {
+bool joint_only(Table& t, const ArmMass& m, const double* motor, WarmStart& store) {
   const double h = kStep, cap = kMaxMotorTorque * h;
   double target[2];
   int clamped[2] = {0, 0};  // -1 at the lower bound, +1 at the upper
@@ -743,7 +758,6 @@ bool joint_only(Table& t, const ArmMass& m, const double* motor, double* kept, s
   }
   // Impulses for warm starting: a limited joint's motor at full torque
   // towards its target, the limit taking the rest.
-  WarmStart store(kept, used);
   for (int k = 0; k < 2; ++k) {
     const double motor_impulse = clamped[k] == 0 ? p[k] : -clamped[k] * cap;
     store.keep(kMotorSlot + k, false, motor_impulse);
@@ -766,6 +780,7 @@ SoaTable::SoaTable(std::size_t count)
       ball_vy_(count), ball_spin_(count), knock0_(count), knock1_(count) {
   warm_.assign(count * 2 * kSlots, 0.0);
   warm_used_.assign(count, 0);
+  settled_.assign(count, 0);
   pose_cache_.assign(count * kPoseCacheSize, NAN);
   reset();
 }
@@ -804,6 +819,7 @@ void SoaTable::set_state(std::size_t i, const SoaTableState& s) {
   knock0_[i] = knock1_[i] = 0.0;
   std::fill(&warm_[i * 2 * kSlots], &warm_[(i + 1) * 2 * kSlots], 0.0);
   warm_used_[i] = 0;
+  settled_[i] = 0;
 }
 
 void SoaTable::observe(std::size_t i, double* observation) const {
@@ -816,6 +832,9 @@ void SoaTable::observe(std::size_t i, double* observation) const {
 }
 
 void SoaTable::step(std::size_t i, const double* actions) {
+  // A settled table's step would reproduce it: its observation, hence its
+  // actions, do not change either.
+  if (settled_[i]) return;
   Table t{{q0_[i], q1_[i]}, {{dq0_[i], dq1_[i]}, ball_vx_[i], ball_vy_[i], ball_spin_[i]}, ball_x_[i], ball_y_[i]};
   const Table start = t;
   const double h = kStep;
@@ -837,7 +856,6 @@ void SoaTable::step(std::size_t i, const double* actions) {
   // This table's impulses of last step warm-start this step's rows; only the
   // entries a step wrote are nonzero, and `used` says which.
   double* const kept = &warm_[i * 2 * kSlots];
-  std::uint64_t& used = warm_used_[i];
   const double motor[2] = {motor_speed(actions[0]), motor_speed(actions[1])};
 
   // Contacts touching at the start of the step (Box2D's manifolds), found
@@ -874,7 +892,8 @@ void SoaTable::step(std::size_t i, const double* actions) {
     if (c.s < 0) touches.add(c, kBallWallSlot + wall, Touches::kWall);
   }
 
-  if (touches.count == 0 && joint_only(t, m, motor, kept, used)) {
+  WarmStart store(kept, warm_used_[i]);
+  if (touches.count == 0 && joint_only(t, m, motor, store)) {
     // Done: the joints' fixed point, impulses kept.
   } else {
     Solver solver;
@@ -909,12 +928,12 @@ void SoaTable::step(std::size_t i, const double* actions) {
       for (int k = 0; k < 2; ++k)
         t.v.dq[k] = std::clamp(t.v.dq[k], -std::max(t.q[k] - kLimits[k].lower, 0.0) / h,
                                std::max(kLimits[k].upper - t.q[k], 0.0) / h);
-    WarmStart store(kept, used);
     for (int r = 0; r < solver.count; ++r) {
       const Row& row = solver.rows[r];
       store.keep(row.slot, row.friction, row.impulse);
     }
   }
+  const bool warm_changed = store.finish();
   const unsigned manifolds = touches.slots;
 
   t.q[0] += h * t.v.dq[0];
@@ -930,6 +949,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
   // step it would sink to the impact depth into a wall or a link, it is put
   // back there, the impact is solved against that body alone, and the ball
   // travels the rest of the step at its new velocity.
+  const double knock_before[2] = {knock0_[i], knock1_[i]};
   knock0_[i] = knock1_[i] = 0.0;
   Sweep sweep{{start.q[0], start.q[1]}, {t.q[0], t.q[1]}, {start.bx, start.by}, {t.bx, t.by}};
   double elapsed = 0.0;  // fraction of the step before the sweep begins
@@ -1024,6 +1044,10 @@ void SoaTable::step(std::size_t i, const double* actions) {
     t.by = sweep.b_to[1];
   }
 
+  settled_[i] = !warm_changed && same_bits(knock0_[i], knock_before[0]) && same_bits(knock1_[i], knock_before[1]) &&
+                same_bits(t.q[0], start.q[0]) && same_bits(t.q[1], start.q[1]) && same_bits(t.v.dq[0], start.v.dq[0]) &&
+                same_bits(t.v.dq[1], start.v.dq[1]) && same_bits(t.bx, start.bx) && same_bits(t.by, start.by) &&
+                same_bits(t.v.vx, start.v.vx) && same_bits(t.v.vy, start.v.vy) && same_bits(t.v.spin, start.v.spin);
   q0_[i] = t.q[0];
   q1_[i] = t.q[1];
   dq0_[i] = t.v.dq[0];
