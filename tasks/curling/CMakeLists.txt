@@ -14,5 +14,5 @@ add_executable(serene_curling main.cpp)
 target_link_libraries(serene_curling PRIVATE serene_binding_curling)
 
 # The SoA physics has no original to match bit for bit, and -O3 changes no value here
-# (no fast-math, no contraction: the same results, checked): about 6 % faster (bench/README.md).
+# (no fast-math, no contraction: the same run files, checked): 1 to 10 % faster (bench/README.md).
 set_source_files_properties(soa_table.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
