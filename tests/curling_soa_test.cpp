@@ -200,6 +200,34 @@ TEST(CurlingSoaJoints, LimitsHoldAndAreReached) {
   }
 }
 
+bool same_state(const SoaTableState& a, const SoaTableState& b) {
+  return a.angle[0] == b.angle[0] && a.angle[1] == b.angle[1] && a.speed[0] == b.speed[0] &&
+         a.speed[1] == b.speed[1] && a.ball_x == b.ball_x && a.ball_y == b.ball_y && a.ball_vx == b.ball_vx &&
+         a.ball_vy == b.ball_vy && a.ball_spin == b.ball_spin;
+}
+
+TEST(CurlingSoaJoints, AnArmSettledAtItsLimitsMovesAgainWhenItsMotorsChange) {
+  // Both joints driven into their limits, the ball untouched: within 200
+  // steps the table stops changing (it is settled, its steps skipped).
+  const double into_limits[2] = {-1.0, 1.0}, away[2] = {1.0, -1.0};
+  SoaTable table(1);
+  for (int t = 0; t < 200; ++t) table.step(0, into_limits);
+  const SoaTableState held = table.state(0);
+  EXPECT_NEAR(held.angle[0], -kJoint0Limit, 1e-6);
+  EXPECT_NEAR(held.angle[1], kJoint1Limit, 1e-6);
+  for (int t = 0; t < 50; ++t) {
+    table.step(0, into_limits);
+    ASSERT_TRUE(same_state(table.state(0), held)) << "step " << t;
+  }
+  // New motor speeds wake it: the joints leave their limits at once.
+  table.step(0, away);
+  const SoaTableState moved = table.state(0);
+  EXPECT_GT(moved.speed[0], 0.5);
+  EXPECT_LT(moved.speed[1], -0.5);
+  EXPECT_GT(moved.angle[0], held.angle[0]);
+  EXPECT_LT(moved.angle[1], held.angle[1]);
+}
+
 GenomeMatrix random_genomes(std::size_t count, unsigned seed) {
   Random random(seed);
   GenomeMatrix genomes(count, kNetwork.genome_size());

@@ -781,6 +781,7 @@ SoaTable::SoaTable(std::size_t count)
   warm_.assign(count * 2 * kSlots, 0.0);
   warm_used_.assign(count, 0);
   settled_.assign(count, 0);
+  settled_motor_.assign(2 * count, 0.0);
   pose_cache_.assign(count * kPoseCacheSize, NAN);
   reset();
 }
@@ -832,9 +833,12 @@ void SoaTable::observe(std::size_t i, double* observation) const {
 }
 
 void SoaTable::step(std::size_t i, const double* actions) {
-  // A settled table's step would reproduce it: its observation, hence its
-  // actions, do not change either.
-  if (settled_[i]) return;
+  // A settled table, given the motor speeds it settled under, would step to
+  // itself again (a controller's actions do not change when its observation
+  // does not).
+  const double motor[2] = {motor_speed(actions[0]), motor_speed(actions[1])};
+  double* const settled_motor = &settled_motor_[2 * i];
+  if (settled_[i] && same_bits(motor[0], settled_motor[0]) && same_bits(motor[1], settled_motor[1])) return;
   Table t{{q0_[i], q1_[i]}, {{dq0_[i], dq1_[i]}, ball_vx_[i], ball_vy_[i], ball_spin_[i]}, ball_x_[i], ball_y_[i]};
   const Table start = t;
   const double h = kStep;
@@ -854,9 +858,8 @@ void SoaTable::step(std::size_t i, const double* actions) {
   }
 
   // This table's impulses of last step warm-start this step's rows; only the
-  // entries a step wrote are nonzero, and `used` says which.
+  // entries a step wrote are nonzero, and warm_used_ says which.
   double* const kept = &warm_[i * 2 * kSlots];
-  const double motor[2] = {motor_speed(actions[0]), motor_speed(actions[1])};
 
   // Contacts touching at the start of the step (Box2D's manifolds), found
   // before any row is built: without them the joints alone decide the step.
@@ -1044,6 +1047,8 @@ void SoaTable::step(std::size_t i, const double* actions) {
     t.by = sweep.b_to[1];
   }
 
+  settled_motor[0] = motor[0];
+  settled_motor[1] = motor[1];
   settled_[i] = !warm_changed && same_bits(knock0_[i], knock_before[0]) && same_bits(knock1_[i], knock_before[1]) &&
                 same_bits(t.q[0], start.q[0]) && same_bits(t.q[1], start.q[1]) && same_bits(t.v.dq[0], start.v.dq[0]) &&
                 same_bits(t.v.dq[1], start.v.dq[1]) && same_bits(t.bx, start.bx) && same_bits(t.by, start.by) &&

@@ -57,8 +57,10 @@ class SoaTable {
   // [individual]: bit e set if warm_ entry e of its block may be nonzero.
   std::vector<std::uint64_t> warm_used_;
   // [individual]: 1 once a step left the whole table as it found it, bit for
-  // bit; every later step would too, so they are skipped.
+  // bit; every later step under the same motor speeds would too, so they are
+  // skipped. [individual][2]: the motor speeds of the table's last step.
   std::vector<unsigned char> settled_;
+  std::vector<double> settled_motor_;
   // [individual][q0, q1, sin q0, cos q0, sin q1, cos q1]: the last pose computed.
   static constexpr int kPoseCacheSize = 6;
   std::vector<double> pose_cache_;
