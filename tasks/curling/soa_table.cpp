@@ -657,12 +657,16 @@ double link_impact_time(const Sweep& sweep, int link, double s_from) {
   return f;
 }
 
+// How far joint k is from its lower (side 0) or upper (side 1) limit.
+double limit_gap(const double* q, int k, int side) {
+  return side == 0 ? q[k] - kLimits[k].lower : kLimits[k].upper - q[k];
+}
+
 // Box2D 2.4's limits are speculative: the joint may close the gap to its
 // limit within the step, no more. Only near ones can bind, and get a row.
-bool limit_row_near(const double* q, int k, int side) {
-  const double gap = side == 0 ? q[k] - kLimits[k].lower : kLimits[k].upper - q[k];
-  return gap <= 0.1;
-}
+bool limit_row_near(const double* q, int k, int side) { return limit_gap(q, k, side) <= 0.1; }
+// The joint speed towards that limit that closes its gap within one step (0 past it).
+double limit_closing_speed(const double* q, int k, int side) { return std::max(limit_gap(q, k, side), 0.0) / kStep; }
 
 // The warm-start block of one table: this step's impulses replace last
 // step's (a step touches a few of the 2 x kSlots entries, the others stay 0),
@@ -704,11 +708,10 @@ void add_joint_rows(Solver& solver, const double* q, const double* motor, const 
   for (int k = 0; k < 2; ++k)
     for (int side = 0; side < 2; ++side) {
       if (!limit_row_near(q, k, side)) continue;
-      const double gap = side == 0 ? q[k] - kLimits[k].lower : kLimits[k].upper - q[k];
       const double sign = side == 0 ? 1.0 : -1.0;
       const double jq[2] = {k == 0 ? sign : 0.0, k == 0 ? 0.0 : sign}, none[3] = {0, 0, 0};
       Row& row = solver.add(jq, none, kLimitSlot + 2 * k + side);
-      row.target = -std::max(gap, 0.0) / h;
+      row.target = -limit_closing_speed(q, k, side);
       row.lo = 0;
       row.hi = HUGE_VAL;
       row.impulse = warm[2 * row.slot];
@@ -744,8 +747,7 @@ bool joint_only(Table& t, const ArmMass& m, const double* motor, WarmStart& stor
   double target[2];
   int clamped[2] = {0, 0};  // -1 at the lower bound, +1 at the upper
   for (int k = 0; k < 2; ++k) {
-    const double lo = -std::max(t.q[k] - kLimits[k].lower, 0.0) / h;
-    const double hi = std::max(kLimits[k].upper - t.q[k], 0.0) / h;
+    const double lo = -limit_closing_speed(t.q, k, 0), hi = limit_closing_speed(t.q, k, 1);
     target[k] = motor[k];
     if (motor[k] < lo) target[k] = lo, clamped[k] = -1;
     if (motor[k] > hi) target[k] = hi, clamped[k] = 1;
@@ -929,8 +931,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
     // iterations short of convergence; the limits stay hard regardless.
     if (touches.count > 0)
       for (int k = 0; k < 2; ++k)
-        t.v.dq[k] = std::clamp(t.v.dq[k], -std::max(t.q[k] - kLimits[k].lower, 0.0) / h,
-                               std::max(kLimits[k].upper - t.q[k], 0.0) / h);
+        t.v.dq[k] = std::clamp(t.v.dq[k], -limit_closing_speed(t.q, k, 0), limit_closing_speed(t.q, k, 1));
     for (int r = 0; r < solver.count; ++r) {
       const Row& row = solver.rows[r];
       store.keep(row.slot, row.friction, row.impulse);
