@@ -29,14 +29,12 @@ TaskBinding antmaze_binding() {
         ->capture_default_str();
   };
   task.describe = [flags] {
-    // Reward areas in BD units, for plots.
-    nlohmann::json areas = nlohmann::json::array();
-    for (const RewardArea& area : antmaze::kRewardAreas)
-      areas.push_back({antmaze::to_bd(area.x), antmaze::to_bd(area.y), area.radius / antmaze::kArenaSize});
-    return nlohmann::json{{"model", flags->model_path},
-                          {"reset_noise", flags->reset_noise},
-                          {"frame_skip", antmaze::kFrameSkip},
-                          {"reward_areas", areas}};
+    // Reward areas in BD units (to_bd's centre and scale), for plots.
+    return nlohmann::json{
+        {"model", flags->model_path},
+        {"reset_noise", flags->reset_noise},
+        {"frame_skip", antmaze::kFrameSkip},
+        {"reward_areas", reward_areas_json(antmaze::kRewardAreas, antmaze::kArenaCentre, antmaze::kArenaSize)}};
   };
   task.make_evaluator = [flags](const TaskRuntime& runtime) {
     antmaze::AntmazeSettings settings;

@@ -33,9 +33,9 @@ TaskBinding curling_binding() {
         ->capture_default_str();
   };
   task.describe = [flags] {
-    nlohmann::json areas = nlohmann::json::array();
-    for (const RewardArea& area : curling::kRewardAreas) areas.push_back({area.x, area.y, area.radius});
-    return nlohmann::json{{"backend", flags->backend}, {"reward_areas", areas}, {"walls", walls_json()}};
+    return nlohmann::json{{"backend", flags->backend},
+                          {"reward_areas", reward_areas_json(curling::kRewardAreas)},
+                          {"walls", walls_json()}};
   };
   task.make_evaluator = [flags](const TaskRuntime& runtime) {
     curling::CurlingSettings settings;

@@ -487,4 +487,11 @@ int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& wo
   }
 }
 
+nlohmann::json reward_areas_json(const std::vector<RewardArea>& areas, double centre, double scale) {
+  nlohmann::json json = nlohmann::json::array();
+  for (const RewardArea& area : areas)
+    json.push_back({(area.x - centre) / scale, (area.y - centre) / scale, area.radius / scale});
+  return json;
+}
+
 }  // namespace serene

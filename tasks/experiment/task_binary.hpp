@@ -8,8 +8,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "engine/evaluation.hpp"
+#include "engine/reward_areas.hpp"
 #include "tasks/experiment/rank_world.hpp"
 
 namespace serene {
@@ -37,6 +39,11 @@ struct TaskBinding {
 // one line on stderr: "serene_<task>: error: ...". Started by an MPI
 // launcher, it spreads the run's batches over the ranks (RankWorld).
 int run_task_binary(int argc, char** argv, const TaskBinding& task);
+
+// A task's reward areas for config.json (plots draw them over the BD): each
+// [x, y, radius] in BD units, (world - centre) / scale for the centre and
+// (radius / scale) for the radius.
+nlohmann::json reward_areas_json(const std::vector<RewardArea>& areas, double centre = 0.0, double scale = 1.0);
 
 // The same over a given world; RankWorld() runs the whole run in this
 // process whatever the launch (one run per rank of a campaign).

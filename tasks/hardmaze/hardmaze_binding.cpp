@@ -23,11 +23,9 @@ TaskBinding hardmaze_binding() {
   };
   task.describe = [flags] {
     // Reward areas in BD units (world / 600), for plots; the map for backgrounds.
-    nlohmann::json areas = nlohmann::json::array();
-    for (const RewardArea& area : hardmaze::kRewardAreas)
-      areas.push_back({area.x / hardmaze::kWorldSize, area.y / hardmaze::kWorldSize,
-                       area.radius / hardmaze::kWorldSize});
-    return nlohmann::json{{"map", flags->map_path}, {"world_size", hardmaze::kWorldSize}, {"reward_areas", areas}};
+    return nlohmann::json{{"map", flags->map_path},
+                          {"world_size", hardmaze::kWorldSize},
+                          {"reward_areas", reward_areas_json(hardmaze::kRewardAreas, 0.0, hardmaze::kWorldSize)}};
   };
   task.make_evaluator = [flags](const TaskRuntime& runtime) {
     hardmaze::HardmazeSettings settings;

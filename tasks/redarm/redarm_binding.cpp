@@ -25,9 +25,7 @@ TaskBinding redarm_binding() {
         ->capture_default_str();
   };
   task.describe = [flags] {
-    nlohmann::json areas = nlohmann::json::array();
-    for (const RewardArea& area : redarm::kRewardAreas) areas.push_back({area.x, area.y, area.radius});
-    return nlohmann::json{{"reward_mode", flags->reward_mode}, {"reward_areas", areas}};
+    return nlohmann::json{{"reward_mode", flags->reward_mode}, {"reward_areas", reward_areas_json(redarm::kRewardAreas)}};
   };
   task.make_evaluator = [flags](const TaskRuntime& runtime) {
     redarm::RedarmSettings settings;
