@@ -83,5 +83,58 @@ TEST(Controller, ABatchGivesEachIndividualExactlyItsOwnForward) {
   EXPECT_NE(actions[0], actions[2]);
 }
 
+// SPEC §1 written out literally, layer by layer.
+std::vector<double> spec_forward(const NetworkShape& shape, const double* genome, std::vector<double> x,
+                                 bool sum_from_bias = false) {
+  std::vector<int> widths{shape.inputs};
+  widths.insert(widths.end(), shape.hidden_layers, shape.hidden_width);
+  widths.push_back(shape.outputs);
+  for (std::size_t l = 0; l + 1 < widths.size(); ++l) {
+    const int in = widths[l], out = widths[l + 1];
+    const double* w = genome;
+    const double bias = w[in * out];
+    std::vector<double> y(out);
+    for (int j = 0; j < out; ++j) {
+      double acc = sum_from_bias ? bias : 0.0;
+      for (int i = 0; i < in; ++i) acc += x[i] * w[i * out + j];
+      const double z = sum_from_bias ? acc : acc + bias;
+      y[j] = 2 / (1 + std::exp(-z)) - 1;
+    }
+    genome += in * out + 1;
+    x = y;
+  }
+  return x;
+}
+
+TEST(Controller, EveryTasksNetworkSumsExactlyAsSpecified) {
+  // The four tasks' shapes run through kernels unrolled for them; each must
+  // give SPEC §1's sums bit for bit. Genes spread over many magnitudes make
+  // any other summation order round differently (checked below).
+  const NetworkShape shapes[] = {{6, 5, 3, 2}, {5, 5, 2, 2}, {20, 5, 2, 20}, {29, 10, 3, 8}, {3, 4, 2, 3}};
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gene(0.0, 1.0);
+  std::uniform_int_distribution<int> magnitude(-8, 1);
+  for (const NetworkShape& shape : shapes) {
+    const Controller controller(shape);
+    const std::size_t count = 16, stride = controller.genome_size();
+    std::vector<double> genomes(count * stride), observations(count * shape.inputs);
+    for (double& g : genomes) g = gene(rng) * std::ldexp(1.0, magnitude(rng));
+    for (double& o : observations) o = gene(rng) * std::ldexp(1.0, magnitude(rng));
+    std::vector<double> actions(count * shape.outputs), scratch(controller.batch_scratch_size(count));
+    controller.forward_batch(genomes.data(), stride, count, observations.data(), actions.data(), scratch.data());
+    int reordered_differs = 0;
+    for (std::size_t t = 0; t < count; ++t) {
+      const std::vector<double> x(&observations[t * shape.inputs], &observations[(t + 1) * shape.inputs]);
+      const std::vector<double> expected = spec_forward(shape, &genomes[t * stride], x);
+      const std::vector<double> from_bias = spec_forward(shape, &genomes[t * stride], x, true);
+      for (int j = 0; j < shape.outputs; ++j) {
+        EXPECT_EQ(actions[t * shape.outputs + j], expected[j]) << "inputs " << shape.inputs << ", output " << j;
+        reordered_differs += from_bias[j] != expected[j];
+      }
+    }
+    EXPECT_GT(reordered_differs, 0) << "inputs " << shape.inputs << ": the data cannot tell summation orders apart";
+  }
+}
+
 }  // namespace
 }  // namespace serene
