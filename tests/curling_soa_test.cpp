@@ -308,33 +308,5 @@ TEST(CurlingSoa, BackendNames) {
   EXPECT_EQ(CurlingSettings{}.backend, Backend::soa);  // the default
 }
 
-// A slice stepped in lockstep (its solves side by side) ends table by table
-// exactly where each table stepped alone ends. Random bang-bang actions that
-// switch every 20 steps drive the arms into the walls, the limits and the ball.
-TEST(CurlingSoaLockstep, EachTableOfASliceStepsAsIfAlone) {
-  constexpr std::size_t kTables = 6;
-  constexpr int kSteps = 300;
-  Random random(21);
-  std::vector<double> actions(kSteps * kTables * 2);
-  for (std::size_t k = 0; k < actions.size(); ++k)
-    actions[k] = (k / (2 * kTables)) % 20 == 0 || k < 2 * kTables ? (random.uniform() < 0.5 ? -1.0 : 1.0)
-                                                                  : actions[k - 2 * kTables];
-  SoaTable slice(kTables);
-  std::vector<SoaTable> alone;
-  for (std::size_t i = 0; i < kTables; ++i) alone.emplace_back(1);
-  int ball_moved = 0;
-  for (int t = 0; t < kSteps; ++t) {
-    const double* step_actions = &actions[t * kTables * 2];
-    slice.step_all(step_actions);
-    for (std::size_t i = 0; i < kTables; ++i) {
-      alone[i].step(0, step_actions + 2 * i);
-      ASSERT_TRUE(same_state(slice.state(i), alone[i].state(0))) << "table " << i << ", step " << t;
-    }
-  }
-  for (std::size_t i = 0; i < kTables; ++i)
-    ball_moved += slice.state(i).ball_x != kBallStartX || slice.state(i).ball_y != kBallStartY;
-  EXPECT_GT(ball_moved, 0) << "no arm reached the ball: the contact solves went untested";
-}
-
 }  // namespace
 }  // namespace serene::curling

@@ -28,9 +28,7 @@ class Box2dSlice {
     for (auto& table : tables_) table->reset();
   }
   void observe(std::size_t i, double* observation) const { tables_[i]->observe(observation); }
-  void step_all(const double* actions) {
-    for (std::size_t i = 0; i < tables_.size(); ++i) tables_[i]->step(actions + i * kActionSize);
-  }
+  void step(std::size_t i, const double* actions) { tables_[i]->step(actions); }
 
  private:
   std::vector<std::unique_ptr<Box2dTable>> tables_;
@@ -95,8 +93,10 @@ void CurlingEvaluator::run_slice(Tables& tables, const GenomeMatrix& genomes, st
   for (int step = 0; step < settings_.episode_steps; ++step) {
     controller_.forward_batch(genomes.row(begin), genomes.genome_size(), count, observations.data(), actions.data(),
                               scratch.data());
-    tables.step_all(actions.data());
-    for (std::size_t i = 0; i < count; ++i) tables.observe(i, &observations[i * kObservationSize]);
+    for (std::size_t i = 0; i < count; ++i) {
+      tables.step(i, &actions[i * kActionSize]);
+      tables.observe(i, &observations[i * kObservationSize]);
+    }
   }
   for (std::size_t i = 0; i < count; ++i) {
     const double* observation = &observations[i * kObservationSize];

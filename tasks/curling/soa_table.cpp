@@ -333,6 +333,7 @@ struct FreeRows {
   }
 };
 
+
 struct Solver {
   Row rows[kMaxRows];
   int count = 0;
@@ -478,19 +479,14 @@ struct Solver {
     }
   }
 
-  // A solve is warm_start, then iterate(0), iterate(1), ... until it
-  // returns false or kSolverIterations have run; solve_in_lockstep takes a
-  // slice's solves through it side by side.
-  void warm_start(Velocity& v) const {
-    for (int r = 0; r < count; ++r) apply(rows[r], rows[r].impulse, v);
-  }
-  // Sweep `iteration`, and the exact step after it if one is due; false once
-  // converged. Resting and pinned contacts start from last step's impulses
-  // and converge at once: no impulse moves any more.
-  bool iterate(int iteration, Velocity& v) {
-    if (sweep(v) < kConverged) return false;
-    if (kActiveSetSweeps >> iteration & 1u) active_set_step(v);
-    return true;
+  void solve(Velocity& v) {
+    for (int r = 0; r < count; ++r) apply(rows[r], rows[r].impulse, v);  // warm start
+    for (int iteration = 0; iteration < kSolverIterations; ++iteration) {
+      // Resting and pinned contacts start from last step's impulses and
+      // converge at once: stop when no impulse moves any more.
+      if (sweep(v) < kConverged) return;
+      if (kActiveSetSweeps >> iteration & 1u) active_set_step(v);
+    }
   }
 };
 
@@ -717,25 +713,24 @@ double limit_closing_speed(const double* q, int k, int side) { return std::max(l
 // noting whether any entry changed.
 class WarmStart {
  public:
-  WarmStart() = default;
-  WarmStart(double* kept, std::uint64_t* used) : kept_(kept), used_(used), last_used_(*used) { *used_ = 0; }
+  WarmStart(double* kept, std::uint64_t& used) : kept_(kept), used_(used), last_used_(used) { used_ = 0; }
   void keep(int slot, bool tangent, double impulse) {
     const int entry = 2 * slot + (tangent ? 1 : 0);
     changed_ = changed_ || !same_bits(kept_[entry], impulse);
     kept_[entry] = impulse;
-    *used_ |= std::uint64_t{1} << entry;
+    used_ |= std::uint64_t{1} << entry;
   }
   // Clears the entries of last step that this one left out; true if the
   // block is not what it was.
   bool finish() {
-    for (std::uint64_t bits = last_used_ & ~*used_; bits != 0; bits &= bits - 1) kept_[__builtin_ctzll(bits)] = 0.0;
-    return changed_ || *used_ != last_used_;
+    for (std::uint64_t bits = last_used_ & ~used_; bits != 0; bits &= bits - 1) kept_[__builtin_ctzll(bits)] = 0.0;
+    return changed_ || used_ != last_used_;
   }
 
  private:
-  double* kept_ = nullptr;
-  std::uint64_t* used_ = nullptr;
-  std::uint64_t last_used_ = 0;
+  double* kept_;
+  std::uint64_t& used_;
+  const std::uint64_t last_used_;
   bool changed_ = false;
 };
 
@@ -822,21 +817,6 @@ bool joint_only(Table& t, const ArmMass& m, const double* motor, WarmStart& stor
 
 }  // namespace
 
-// What a table's step carries from before its solve to after it.
-struct SoaTable::StepWork {
-  bool stepping = false;  // false: the table is settled, its step skipped
-  bool solving = false;   // the solver decides the step (else the joints' closed form did)
-  bool touching = false;  // contacts at the start of the step
-  bool iterating = false;  // its solve has not converged yet
-  unsigned manifolds = 0;
-  double motor[2] = {0, 0};
-  Table t{}, start{};
-  ArmMass m{};
-  double ball_link_s[2] = {0, 0};
-  WarmStart store;
-  Solver solver;
-};
-
 SoaTable::SoaTable(std::size_t count)
     : q0_(count), q1_(count), dq0_(count), dq1_(count), ball_x_(count), ball_y_(count), ball_vx_(count),
       ball_vy_(count), ball_spin_(count), knock0_(count), knock1_(count) {
@@ -845,7 +825,6 @@ SoaTable::SoaTable(std::size_t count)
   settled_.assign(count, 0);
   settled_motor_.assign(2 * count, 0.0);
   pose_cache_.assign(count * kPoseCacheSize, NAN);
-  work_.resize(count);
   reset();
 }
 
@@ -895,60 +874,19 @@ void SoaTable::observe(std::size_t i, double* observation) const {
   observation[5] = dq1_[i] + knock1_[i];
 }
 
-SoaTable::SoaTable(SoaTable&&) noexcept = default;
-SoaTable& SoaTable::operator=(SoaTable&&) noexcept = default;
-SoaTable::~SoaTable() = default;
-
 void SoaTable::step(std::size_t i, const double* actions) {
-  StepWork& work = work_[i];
-  begin_step(i, actions, work);
-  if (!work.stepping) return;
-  solve_in_lockstep(&work, 1);
-  end_step(i, work);
-}
-
-void SoaTable::step_all(const double* actions) {
-  for (std::size_t i = 0; i < size(); ++i) begin_step(i, actions + i * kActionSize, work_[i]);
-  solve_in_lockstep(work_.data(), size());
-  for (std::size_t i = 0; i < size(); ++i)
-    if (work_[i].stepping) end_step(i, work_[i]);
-}
-
-void SoaTable::solve_in_lockstep(StepWork* work, std::size_t count) {
-  // A solve's sweeps form one long chain of dependent operations; taking
-  // iteration k of every table's solve in turn lets the CPU overlap the
-  // chains of neighbouring tables. Each solve runs exactly as it would alone.
-  std::size_t pending = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    work[k].iterating = work[k].stepping && work[k].solving;
-    if (!work[k].iterating) continue;
-    work[k].solver.warm_start(work[k].t.v);
-    ++pending;
-  }
-  for (int iteration = 0; iteration < kSolverIterations && pending > 0; ++iteration)
-    for (std::size_t k = 0; k < count; ++k) {
-      StepWork& w = work[k];
-      if (w.iterating && !w.solver.iterate(iteration, w.t.v)) w.iterating = false, --pending;
-    }
-}
-
-void SoaTable::begin_step(std::size_t i, const double* actions, StepWork& work) {
   // A settled table, given the motor speeds it settled under, would step to
   // itself again (a controller's actions do not change when its observation
   // does not).
-  double* const motor = work.motor;
-  motor[0] = motor_speed(actions[0]);
-  motor[1] = motor_speed(actions[1]);
-  const double* const settled_motor = &settled_motor_[2 * i];
-  work.stepping = !(settled_[i] && same_bits(motor[0], settled_motor[0]) && same_bits(motor[1], settled_motor[1]));
-  if (!work.stepping) return;
-  Table& t = work.t;
-  t = Table{{q0_[i], q1_[i]}, {{dq0_[i], dq1_[i]}, ball_vx_[i], ball_vy_[i], ball_spin_[i]}, ball_x_[i], ball_y_[i]};
-  work.start = t;
+  const double motor[2] = {motor_speed(actions[0]), motor_speed(actions[1])};
+  double* const settled_motor = &settled_motor_[2 * i];
+  if (settled_[i] && same_bits(motor[0], settled_motor[0]) && same_bits(motor[1], settled_motor[1])) return;
+  Table t{{q0_[i], q1_[i]}, {{dq0_[i], dq1_[i]}, ball_vx_[i], ball_vy_[i], ball_spin_[i]}, ball_x_[i], ball_y_[i]};
+  const Table start = t;
   const double h = kStep;
   double* const pose_cache = &pose_cache_[i * kPoseCacheSize];
   const ArmPose pose = cached_arm_pose(t.q[0], t.q[1], pose_cache);
-  const ArmMass& m = work.m = arm_mass(pose.cos_q1);
+  const ArmMass m = arm_mass(pose.cos_q1);
 
   // Free motion: Coriolis and centrifugal torques on the arm, damping on the ball (Box2D's 1/(1 + h c)).
   {
@@ -967,7 +905,7 @@ void SoaTable::begin_step(std::size_t i, const double* actions, StepWork& work) 
 
   // Contacts touching at the start of the step (Box2D's manifolds), found
   // before any row is built: without them the joints alone decide the step.
-  double* const ball_link_s = work.ball_link_s;
+  double ball_link_s[2];
   Touches touches;
   for (int link = 0; link < 2; ++link) {
     const double centre = link == 0 ? kLink0Centre : kLink1Centre;
@@ -998,61 +936,49 @@ void SoaTable::begin_step(std::size_t i, const double* actions, StepWork& work) 
     const Contact c = ball_wall_contact(wall, t.bx, t.by);
     if (c.s < 0) touches.add(c, kBallWallSlot + wall, Touches::kWall);
   }
-  work.touching = touches.count > 0;
-  work.manifolds = touches.slots;
 
-  work.store = WarmStart(kept, &warm_used_[i]);
-  work.solving = !(touches.count == 0 && joint_only(t, m, motor, work.store));
-  if (!work.solving) return;  // the joints' fixed point, impulses kept
-  Solver& solver = work.solver;
-  solver.count = 0;
-  solver.mass = &work.m;
-  add_joint_rows(solver, t.q, motor, kept);
-  for (int k = 0; k < touches.count; ++k) {
-    const Touches::Touch& touch = touches.list[k];
-    const Contact& c = touch.c;
-    if (touch.body == Touches::kCorner) {
-      double jq_n[2], jq_t[2];
-      const double none[3] = {0, 0, 0};
-      point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq_n);
-      point_jacobian(pose, 1, c.px, c.py, -c.ny, c.nx, jq_t);
-      // Restitution 0; a corner may close its gap to one slop deep (where
-      // Box2D's position correction leaves it), no more.
-      add_contact(solver, jq_n, none, jq_t, none, kLinkWallFriction, -std::max(c.s + kSlop, 0.0) / h, touch.slot,
-                  kept);
-      continue;
+  WarmStart store(kept, warm_used_[i]);
+  if (touches.count == 0 && joint_only(t, m, motor, store)) {
+    // Done: the joints' fixed point, impulses kept.
+  } else {
+    Solver solver;
+    solver.mass = &m;
+    add_joint_rows(solver, t.q, motor, kept);
+    for (int k = 0; k < touches.count; ++k) {
+      const Touches::Touch& touch = touches.list[k];
+      const Contact& c = touch.c;
+      if (touch.body == Touches::kCorner) {
+        double jq_n[2], jq_t[2];
+        const double none[3] = {0, 0, 0};
+        point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq_n);
+        point_jacobian(pose, 1, c.px, c.py, -c.ny, c.nx, jq_t);
+        // Restitution 0; a corner may close its gap to one slop deep (where
+        // Box2D's position correction leaves it), no more.
+        add_contact(solver, jq_n, none, jq_t, none, kLinkWallFriction, -std::max(c.s + kSlop, 0.0) / h, touch.slot,
+                    kept);
+        continue;
+      }
+      const int link = touch.body == Touches::kWall ? -1 : touch.body;
+      double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
+      ball_rows(pose, link, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
+      ball_rows(pose, link, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
+      const double approach = jq_n[0] * t.v.dq[0] + jq_n[1] * t.v.dq[1] + c.nx * t.v.vx + c.ny * t.v.vy;
+      add_contact(solver, jq_n, jb_n, jq_t, jb_t, link < 0 ? kBallWallFriction : kBallLinkFriction,
+                  restitution_target(approach), touch.slot, kept);
     }
-    const int link = touch.body == Touches::kWall ? -1 : touch.body;
-    double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
-    ball_rows(pose, link, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
-    ball_rows(pose, link, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
-    const double approach = jq_n[0] * t.v.dq[0] + jq_n[1] * t.v.dq[1] + c.nx * t.v.vx + c.ny * t.v.vy;
-    add_contact(solver, jq_n, jb_n, jq_t, jb_t, link < 0 ? kBallWallFriction : kBallLinkFriction,
-                restitution_target(approach), touch.slot, kept);
-  }
-}
-
-void SoaTable::end_step(std::size_t i, StepWork& work) {
-  Table& t = work.t;
-  const Table& start = work.start;
-  const double h = kStep;
-  double* const pose_cache = &pose_cache_[i * kPoseCacheSize];
-  if (work.solving) {
+    solver.solve(t.v);
     // A pinch (the ball squeezed between a link and a wall) may leave the
     // iterations short of convergence; the limits stay hard regardless.
-    if (work.touching)
+    if (touches.count > 0)
       for (int k = 0; k < 2; ++k)
         t.v.dq[k] = std::clamp(t.v.dq[k], -limit_closing_speed(t.q, k, 0), limit_closing_speed(t.q, k, 1));
-    for (int r = 0; r < work.solver.count; ++r) {
-      const Row& row = work.solver.rows[r];
-      work.store.keep(row.slot, row.friction, row.impulse);
+    for (int r = 0; r < solver.count; ++r) {
+      const Row& row = solver.rows[r];
+      store.keep(row.slot, row.friction, row.impulse);
     }
   }
-  const bool warm_changed = work.store.finish();
-  const unsigned manifolds = work.manifolds;
-  const double* const ball_link_s = work.ball_link_s;
-  const double* const motor = work.motor;
-  double* const settled_motor = &settled_motor_[2 * i];
+  const bool warm_changed = store.finish();
+  const unsigned manifolds = touches.slots;
 
   t.q[0] += h * t.v.dq[0];
   t.q[1] += h * t.v.dq[1];

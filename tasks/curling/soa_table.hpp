@@ -29,9 +29,6 @@ struct SoaTableState {
 class SoaTable {
  public:
   explicit SoaTable(std::size_t count);
-  SoaTable(SoaTable&&) noexcept;
-  SoaTable& operator=(SoaTable&&) noexcept;
-  ~SoaTable();
 
   std::size_t size() const { return q0_.size(); }
   // Every table back at the start, at rest.
@@ -41,9 +38,6 @@ class SoaTable {
   void observe(std::size_t i, double* observation) const;
   // One env step of table i: motor speeds from the two actions.
   void step(std::size_t i, const double* actions);
-  // One env step of every table, actions row after row; each table ends
-  // exactly as step() would leave it. The tables' solves run side by side.
-  void step_all(const double* actions);
 
   SoaTableState state(std::size_t i) const;
   // Places table i in a given state (scenario tests); contacts start cold.
@@ -54,13 +48,6 @@ class SoaTable {
   static constexpr int kSlots = 2 + 4 + 4 + 2 + 12;
 
  private:
-  struct StepWork;
-  // A step in three parts: up to the solver's rows, the solves of several
-  // tables in lockstep, the rest.
-  void begin_step(std::size_t i, const double* actions, StepWork& work);
-  static void solve_in_lockstep(StepWork* work, std::size_t count);
-  void end_step(std::size_t i, StepWork& work);
-
   std::vector<double> q0_, q1_, dq0_, dq1_;
   std::vector<double> ball_x_, ball_y_, ball_vx_, ball_vy_, ball_spin_;
   // Joint-speed offsets Box2D reports after a time-of-impact knock-back.
@@ -77,7 +64,6 @@ class SoaTable {
   // [individual][q0, q1, sin q0, cos q0, sin q1, cos q1]: the last pose computed.
   static constexpr int kPoseCacheSize = 6;
   std::vector<double> pose_cache_;
-  std::vector<StepWork> work_;  // [individual]
 };
 
 }  // namespace serene::curling
