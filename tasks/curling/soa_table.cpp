@@ -333,7 +333,6 @@ struct FreeRows {
   }
 };
 
-
 struct Solver {
   Row rows[kMaxRows];
   int count = 0;
