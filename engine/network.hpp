@@ -45,7 +45,7 @@ class Controller {
   void forward_batch(const double* genomes, std::size_t genome_stride, std::size_t count,
                      const double* observations, double* actions, double* scratch) const;
 
- // One layer's sums x W + b for a batch (see forward_batch's arguments).
+  // One layer's sums x W + b for a batch (see forward_batch's arguments).
   using LayerSums = void (*)(int in, int out, const double* genomes, std::size_t genome_stride, std::size_t offset,
                              std::size_t count, const double* x, double* y);
 

@@ -107,9 +107,10 @@ std::vector<double> spec_forward(const NetworkShape& shape, const double* genome
 }
 
 TEST(Controller, EveryTasksNetworkSumsExactlyAsSpecified) {
-  // The four tasks' shapes run through kernels unrolled for them; each must
-  // give SPEC §1's sums bit for bit. Genes spread over many magnitudes make
-  // any other summation order round differently (checked below).
+  // The four tasks' shapes run through kernels unrolled for them, the last
+  // shape here through the general loop; each must give SPEC §1's sums bit
+  // for bit. Genes spread over many magnitudes make any other summation
+  // order round differently (checked below).
   const NetworkShape shapes[] = {{6, 5, 3, 2}, {5, 5, 2, 2}, {20, 5, 2, 20}, {29, 10, 3, 8}, {3, 4, 2, 3}};
   std::mt19937_64 rng(11);
   std::normal_distribution<double> gene(0.0, 1.0);
