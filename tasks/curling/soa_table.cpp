@@ -90,6 +90,9 @@ struct Wall {
 };
 constexpr double kFaceLow = kWallHalfThickness, kFaceHigh = kTableSize - kWallHalfThickness;
 constexpr Wall kWalls[4] = {{1, 0, kFaceLow}, {-1, 0, -kFaceHigh}, {0, 1, kFaceLow}, {0, -1, -kFaceHigh}};
+// n.p for a point p: n is a signed unit axis, so one signed coordinate (the
+// other product, 0 * y, would cost a multiply and an add and change nothing).
+double along_normal(const Wall& w, double x, double y) { return w.nx != 0 ? w.nx * x : w.ny * y; }
 // Link 1 can reach the left, right and bottom walls; link 0 reaches none but
 // the bottom one, which its joint keeps it from colliding with.
 constexpr int kLinkWalls = 3;
@@ -220,7 +223,7 @@ Contact ball_link_contact(const ArmPose& pose, int link, double bx, double by) {
 Contact ball_wall_contact(int wall, double bx, double by) {
   const Wall& w = kWalls[wall];
   Contact c;
-  c.s = w.nx * bx + w.ny * by - w.offset - (kBallR + kSkin);
+  c.s = along_normal(w, bx, by) - w.offset - (kBallR + kSkin);
   c.nx = w.nx;
   c.ny = w.ny;
   c.px = bx - w.nx * (kBallR + 0.5 * c.s);
@@ -250,7 +253,7 @@ Contact corner_wall_contact(const Corners& corners, int corner, int wall) {
   c.px = corners.x[corner];
   c.py = corners.y[corner];
   const Wall& w = kWalls[wall];
-  c.s = w.nx * c.px + w.ny * c.py - w.offset - 2 * kSkin;
+  c.s = along_normal(w, c.px, c.py) - w.offset - 2 * kSkin;
   c.nx = w.nx;
   c.ny = w.ny;
   return c;
@@ -924,7 +927,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
     const Wall& w = kWalls[wall];
     double nearest = HUGE_VAL;
     for (int corner = 0; corner < 4; ++corner)
-      nearest = std::min(nearest, w.nx * corners.x[corner] + w.ny * corners.y[corner]);
+      nearest = std::min(nearest, along_normal(w, corners.x[corner], corners.y[corner]));
     if (nearest - w.offset - 2 * kSkin >= kLinkSpeculativeMargin) continue;
     for (int corner = 0; corner < 4; ++corner) {
       const Contact c = corner_wall_contact(corners, corner, wall);
