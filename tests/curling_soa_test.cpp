@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "algorithms/genome_ops.hpp"
+#include "engine/network.hpp"
 #include "engine/random.hpp"
 #include "support/golden_csv.hpp"
 #include "tasks/curling/box2d_table.hpp"
@@ -252,6 +253,36 @@ TEST(CurlingSoa, BitIdenticalOnOneAndTwoThreadsAndAnywhereInTheBatch) {
   EXPECT_EQ(one.bd[7], one.bd[41]);
 }
 
+// A settled table leaves the evaluator's lockstep, controller included. Each
+// genome run alone, its controller called on every step, must end where the
+// evaluator put it; the sample has tables settling mid-episode while the rest
+// of their slice moves on.
+TEST(CurlingSoa, SettledTablesLeaveTheLockstepWithTheSameResults) {
+  const GenomeMatrix genomes = random_genomes(40, 11);
+  CurlingSettings settings;
+  Evaluations evaluated;
+  CurlingEvaluator(settings).evaluate(genomes, evaluated);
+  const Controller controller(kNetwork);
+  std::vector<double> scratch(controller.scratch_size());
+  int settled_early = 0;
+  for (std::size_t g = 0; g < genomes.rows(); ++g) {
+    SoaTable table(1);
+    double observation[kObservationSize], actions[kActionSize];
+    table.observe(0, observation);
+    int settled_at = -1;
+    for (int step = 0; step < settings.episode_steps; ++step) {
+      controller.forward(genomes.row(g), observation, actions, scratch.data());
+      table.step(0, actions);
+      table.observe(0, observation);
+      if (settled_at < 0 && table.settled(0)) settled_at = step;
+    }
+    settled_early += settled_at >= 0 && settled_at < settings.episode_steps - 100;
+    EXPECT_EQ(observation[0], evaluated.bd[2 * g]) << "genome " << g;
+    EXPECT_EQ(observation[1], evaluated.bd[2 * g + 1]) << "genome " << g;
+  }
+  EXPECT_GE(settled_early, 3);
+}
+
 struct BothBackends {
   Evaluations box2d, soa;
   ProblemInfo problem;
@@ -287,8 +318,8 @@ TEST(CurlingSoaDistribution, GoldenGenomesAgreeWithBox2d) {
 // 300 random N(0, 1) genomes (the in-test sample; 2000 in README's study).
 // Both backends see the same genomes, so the differences are paired and far
 // smaller than a share's sampling error (0.03 at n = 300). Measured: equal
-// rewarded and untouched shares, coverage 0.023 against Box2D's 0.022, 0.407
-// against a wall on both. Bounds: shares within 0.01, coverage within 0.005
+// rewarded and untouched shares, and on both coverage 0.022 and 0.407
+// against a wall. Bounds: shares within 0.01, coverage within 0.005
 // (12 of the 2500 cells), balls against a wall within 0.03.
 TEST(CurlingSoaDistribution, RandomGenomesAgreeWithBox2d) {
   const BothBackends both = evaluate_on_both(random_genomes(300, 2021));

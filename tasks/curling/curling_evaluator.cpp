@@ -1,5 +1,6 @@
 #include "tasks/curling/curling_evaluator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,6 +30,8 @@ class Box2dSlice {
   }
   void observe(std::size_t i, double* observation) const { tables_[i]->observe(observation); }
   void step(std::size_t i, const double* actions) { tables_[i]->step(actions); }
+  // Box2D gives no such guarantee: its worlds always step.
+  bool settled(std::size_t) const { return false; }
 
  private:
   std::vector<std::unique_ptr<Box2dTable>> tables_;
@@ -84,20 +87,36 @@ void CurlingEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
 template <class Tables>
 void CurlingEvaluator::run_slice(Tables& tables, const GenomeMatrix& genomes, std::size_t begin,
                                  Evaluations& out) const {
-  const std::size_t count = tables.size();
+  const std::size_t count = tables.size(), genome_size = genomes.genome_size();
   std::vector<double> scratch(controller_.batch_scratch_size(count));
   std::vector<double> observations(count * kObservationSize);
   std::vector<double> actions(count * kActionSize);
+  // The tables still moving, their genomes and observations packed in that
+  // order: a settled table is at rest for the rest of the episode, so it
+  // leaves the lockstep, controller included.
+  std::vector<std::size_t> moving(count);
+  std::vector<double> moving_genomes(genomes.row(begin), genomes.row(begin) + count * genome_size);
   tables.reset();
-  for (std::size_t i = 0; i < count; ++i) tables.observe(i, &observations[i * kObservationSize]);
-  for (int step = 0; step < settings_.episode_steps; ++step) {
-    controller_.forward_batch(genomes.row(begin), genomes.genome_size(), count, observations.data(), actions.data(),
-                              scratch.data());
-    for (std::size_t i = 0; i < count; ++i) {
-      tables.step(i, &actions[i * kActionSize]);
-      tables.observe(i, &observations[i * kObservationSize]);
-    }
+  for (std::size_t i = 0; i < count; ++i) {
+    moving[i] = i;
+    tables.observe(i, &observations[i * kObservationSize]);
   }
+  for (int step = 0; step < settings_.episode_steps && !moving.empty(); ++step) {
+    controller_.forward_batch(moving_genomes.data(), genome_size, moving.size(), observations.data(), actions.data(),
+                              scratch.data());
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      const std::size_t i = moving[k];
+      tables.step(i, &actions[k * kActionSize]);
+      if (tables.settled(i)) continue;
+      tables.observe(i, &observations[kept * kObservationSize]);
+      if (kept != k)
+        std::copy_n(&moving_genomes[k * genome_size], genome_size, &moving_genomes[kept * genome_size]);
+      moving[kept++] = i;
+    }
+    moving.resize(kept);
+  }
+  for (std::size_t i = 0; i < count; ++i) tables.observe(i, &observations[i * kObservationSize]);
   for (std::size_t i = 0; i < count; ++i) {
     const double* observation = &observations[i * kObservationSize];
     for (int k = 0; k < kObservationSize; ++k)

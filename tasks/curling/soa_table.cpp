@@ -407,13 +407,27 @@ struct Solver {
     return largest;
   }
 
+  // Whether a sweep from v would leave every impulse within kConverged of
+  // where it is. Each row's change is taken from the same velocities, so the
+  // rows do not wait on one another as a sweep's do.
+  bool converged(const Velocity& v) const {
+    for (int r = 0; r < count; ++r) {
+      const Row& row = rows[r];
+      const double hi = row.friction ? row.mu * rows[r + 1].impulse : row.hi, lo = row.friction ? -hi : row.lo;
+      const double lambda = -row.mass * (velocity(row, v) - row.target);
+      if (!(std::abs(std::clamp(row.impulse + lambda, lo, hi) - row.impulse) < kConverged)) return false;
+    }
+    return true;
+  }
+
   // Newton's step on the active set the sweeps have found: the rows strictly
   // inside their bounds are solved together exactly, the others held at
   // their bounds (a friction row at its bound follows its normal's impulse).
   // Pinches and arms pressed against a wall couple their rows so strongly
   // that sweeps alone crawl there. Taken only if every impulse stays within
-  // its bounds; the next sweep then confirms it or goes on from it.
-  void active_set_step(Velocity& v) {
+  // its bounds (returns whether it was); `converged` then confirms it, or
+  // the sweeps go on from it.
+  bool active_set_step(Velocity& v) {
     int free_rows[kMaxExactRows];
     double follow[kMaxRows];  // of a free normal row: +-mu if its friction row sits at a bound
     int n = 0;
@@ -422,7 +436,7 @@ struct Solver {
     for (int r = 0; r < count; ++r) {
       const Row& row = rows[r];
       if (row.impulse > row.lo && row.impulse < row.hi) {
-        if (n == kMaxExactRows) return;
+        if (n == kMaxExactRows) return false;
         free_rows[n++] = r;
         continue;
       }
@@ -432,7 +446,7 @@ struct Solver {
       follow[r + 1] = sign * row.mu;
       apply(row, sign * row.mu * normal->impulse - row.impulse, base);
     }
-    if (n == 0) return;
+    if (n == 0) return false;
     // A delta = b over the free rows; columns carry their following friction row.
     FreeRows free;
     for (int c = 0; c < n; ++c) {
@@ -459,7 +473,7 @@ struct Solver {
       case 7: solved = free.solve<7>(); break;
       case 8: solved = free.solve<8>(); break;
     }
-    if (!solved) return;
+    if (!solved) return false;
     double impulse[kMaxRows];
     for (int r = 0; r < count; ++r) impulse[r] = rows[r].impulse;
     for (int c = 0; c < n; ++c) impulse[free_rows[c]] = free.impulse[c];
@@ -470,7 +484,7 @@ struct Solver {
       const Row& row = rows[r];
       const double lo = row.friction ? -row.mu * impulse[r + 1] : row.lo;
       const double hi = row.friction ? row.mu * impulse[r + 1] : row.hi;
-      if (!(impulse[r] >= lo - kConverged && impulse[r] <= hi + kConverged)) return;
+      if (!(impulse[r] >= lo - kConverged && impulse[r] <= hi + kConverged)) return false;
     }
     for (int r = 0; r < count; ++r) {
       Row& row = rows[r];
@@ -479,6 +493,7 @@ struct Solver {
       apply(row, accumulated - row.impulse, v);
       row.impulse = accumulated;
     }
+    return true;
   }
 
   void solve(Velocity& v) {
@@ -487,7 +502,7 @@ struct Solver {
       // Resting and pinned contacts start from last step's impulses and
       // converge at once: stop when no impulse moves any more.
       if (sweep(v) < kConverged) return;
-      if (kActiveSetSweeps >> iteration & 1u) active_set_step(v);
+      if ((kActiveSetSweeps >> iteration & 1u) && active_set_step(v) && converged(v)) return;
     }
   }
 };

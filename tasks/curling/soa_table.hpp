@@ -38,6 +38,10 @@ class SoaTable {
   void observe(std::size_t i, double* observation) const;
   // One env step of table i: motor speeds from the two actions.
   void step(std::size_t i, const double* actions);
+  // Whether table i's last step left it exactly as it found it. Its
+  // observation then stays the same, and so do a controller's actions: the
+  // table is at rest for the rest of the episode.
+  bool settled(std::size_t i) const { return settled_[i] != 0; }
 
   SoaTableState state(std::size_t i) const;
   // Places table i in a given state (scenario tests); contacts start cold.
