@@ -275,6 +275,10 @@ struct Row {
   double wb[3];  // the same for the ball's velocity and spin
   double mass;
   double target;
+  // mass J and mass target, for the sweep's shorter form of the same update
+  // (set once the target is known, by Solver::solve).
+  double mj[5];
+  double bias;
   double lo, hi;
   double mu;
   double impulse;
@@ -313,6 +317,8 @@ struct FreeRows {
       // tiny ridge picks one of the equivalent impulse splits.
       a[e][e] *= 1.0 + 1e-9;
     }
+    // One division a pivot: the back substitution's chain then multiplies.
+    double inverse_pivot[N];
     for (int c = 0; c < N; ++c) {
       int pivot = c;
       for (int e = c + 1; e < N; ++e)
@@ -320,8 +326,9 @@ struct FreeRows {
       if (!(std::abs(a[pivot][c]) > 1e-300)) return false;
       if (pivot != c)
         for (int k = c; k <= N; ++k) std::swap(a[c][k], a[pivot][k]);
+      inverse_pivot[c] = 1.0 / a[c][c];
       for (int e = c + 1; e < N; ++e) {
-        const double factor = a[e][c] / a[c][c];
+        const double factor = a[e][c] * inverse_pivot[c];
         for (int k = c; k <= N; ++k) a[e][k] -= factor * a[c][k];
       }
     }
@@ -329,7 +336,7 @@ struct FreeRows {
     for (int c = N - 1; c >= 0; --c) {
       double sum = a[c][N];
       for (int k = c + 1; k < N; ++k) sum -= a[c][k] * (solved[k] - impulse[k]);
-      solved[c] = impulse[c] + sum / a[c][c];
+      solved[c] = impulse[c] + sum * inverse_pivot[c];
     }
     for (int c = 0; c < N; ++c) impulse[c] = solved[c];
     return true;
@@ -374,6 +381,18 @@ struct Solver {
     v.spin += r.wb[2] * impulse;
   }
 
+  // The impulse that would make the row hold at velocities u, before its
+  // bounds: impulse + mass (target - J u). A sweep's rows wait on each other
+  // through u, so the parts that do not depend on u are summed first, the
+  // products with u in pairs, and the row skips the velocities it does not see.
+  static double unclamped_impulse(const Row& r, const Velocity& u) {
+    const double start = r.impulse + r.bias;
+    if (r.reach == Row::arm_only) return start - (r.mj[0] * u.dq[0] + r.mj[1] * u.dq[1]);
+    const double ball = (r.mj[2] * u.vx + r.mj[3] * u.vy) + r.mj[4] * u.spin;
+    if (r.reach == Row::ball_only) return start - ball;
+    return start - ((r.mj[0] * u.dq[0] + r.mj[1] * u.dq[1]) + ball);
+  }
+
   // One Gauss-Seidel sweep over the rows; returns the largest impulse change.
   double sweep(Velocity& v) {
     Velocity u = v;  // a local copy stays in registers: v might alias the rows
@@ -381,15 +400,7 @@ struct Solver {
     for (int r = 0; r < count; ++r) {
       Row& row = rows[r];
       if (row.friction) row.hi = row.mu * rows[r + 1].impulse, row.lo = -row.hi;
-      double speed;
-      if (row.reach == Row::arm_only)
-        speed = row.jq[0] * u.dq[0] + row.jq[1] * u.dq[1];
-      else if (row.reach == Row::ball_only)
-        speed = row.jb[0] * u.vx + row.jb[1] * u.vy + row.jb[2] * u.spin;
-      else
-        speed = velocity(row, u);
-      const double lambda = -row.mass * (speed - row.target);
-      const double accumulated = std::clamp(row.impulse + lambda, row.lo, row.hi);
+      const double accumulated = std::clamp(unclamped_impulse(row, u), row.lo, row.hi);
       const double change = accumulated - row.impulse;
       if (row.reach != Row::ball_only) {
         u.dq[0] += row.wq[0] * change;
@@ -414,8 +425,7 @@ struct Solver {
     for (int r = 0; r < count; ++r) {
       const Row& row = rows[r];
       const double hi = row.friction ? row.mu * rows[r + 1].impulse : row.hi, lo = row.friction ? -hi : row.lo;
-      const double lambda = -row.mass * (velocity(row, v) - row.target);
-      if (!(std::abs(std::clamp(row.impulse + lambda, lo, hi) - row.impulse) < kConverged)) return false;
+      if (!(std::abs(std::clamp(unclamped_impulse(row, v), lo, hi) - row.impulse) < kConverged)) return false;
     }
     return true;
   }
@@ -497,7 +507,13 @@ struct Solver {
   }
 
   void solve(Velocity& v) {
-    for (int r = 0; r < count; ++r) apply(rows[r], rows[r].impulse, v);  // warm start
+    for (int r = 0; r < count; ++r) {
+      Row& row = rows[r];
+      row.mj[0] = row.mass * row.jq[0], row.mj[1] = row.mass * row.jq[1];
+      row.mj[2] = row.mass * row.jb[0], row.mj[3] = row.mass * row.jb[1], row.mj[4] = row.mass * row.jb[2];
+      row.bias = row.mass * row.target;
+      apply(row, row.impulse, v);  // warm start
+    }
     for (int iteration = 0; iteration < kSolverIterations; ++iteration) {
       // Resting and pinned contacts start from last step's impulses and
       // converge at once: stop when no impulse moves any more.
