@@ -135,7 +135,7 @@ TEST(CurlingSoaContact, AnObliqueBounceRollsAlongTheWall) {
 // at 1 rad/s (a contact below the restitution threshold, then pushing), and
 // both joints at 1 rad/s (about 4.7 m/s out, with restitution). Box2D's
 // outgoing velocity over the first three steps of motion is matched within
-// 0.5 % of the speed (measured at most 0.08 % and 0.07 %; 0.9 % and 0.7 %
+// 0.5 % of the speed (measured at most 0.09 % and 0.07 %; 0.9 % and 0.7 %
 // when the contact solve stopped at 20 sweeps unconverged).
 TEST(CurlingSoaContact, ABallStruckByTheArmLeavesAsInBox2d) {
   for (double joint0 : {0.0, 1.0}) {
@@ -318,8 +318,8 @@ TEST(CurlingSoaDistribution, GoldenGenomesAgreeWithBox2d) {
 // 300 random N(0, 1) genomes (the in-test sample; 2000 in README's study).
 // Both backends see the same genomes, so the differences are paired and far
 // smaller than a share's sampling error (0.03 at n = 300). Measured: equal
-// rewarded and untouched shares, and on both coverage 0.022 and 0.407
-// against a wall. Bounds: shares within 0.01, coverage within 0.005
+// rewarded and untouched shares, coverage 0.023 against Box2D's 0.022, 0.407
+// against a wall on both. Bounds: shares within 0.01, coverage within 0.005
 // (12 of the 2500 cells), balls against a wall within 0.03.
 TEST(CurlingSoaDistribution, RandomGenomesAgreeWithBox2d) {
   const BothBackends both = evaluate_on_both(random_genomes(300, 2021));
