@@ -419,13 +419,14 @@ struct Solver {
   }
 
   // Whether a sweep from v would leave every impulse within kConverged of
-  // where it is. Each row's change is taken from the same velocities, so the
-  // rows do not wait on one another as a sweep's do.
+  // where it is, right after a kept exact step (which leaves the friction
+  // rows' bounds at their normals' impulses, as a sweep would set them).
+  // Each row's change is taken from the same velocities, so the rows do not
+  // wait on one another as a sweep's do.
   bool converged(const Velocity& v) const {
     for (int r = 0; r < count; ++r) {
       const Row& row = rows[r];
-      const double hi = row.friction ? row.mu * rows[r + 1].impulse : row.hi, lo = row.friction ? -hi : row.lo;
-      if (!(std::abs(std::clamp(unclamped_impulse(row, v), lo, hi) - row.impulse) < kConverged)) return false;
+      if (!(std::abs(std::clamp(unclamped_impulse(row, v), row.lo, row.hi) - row.impulse) < kConverged)) return false;
     }
     return true;
   }
