@@ -98,7 +98,10 @@ int main(int argc, char** argv) {
   // so that a bad command stops every rank with rank 0's one line, none
   // waiting for the others. The verdict is {"exit": code} or {"grid": ...}.
   const auto refuse = [&](const std::string& error) {
-    if (world.is_root()) std::cerr << kProgram << ": error: " << error << '\n';
+    if (world.is_root()) {
+      std::cerr << kProgram << ": error: " << error << '\n';
+      world.error_line_printed();
+    }
     return nlohmann::json{{"exit", 2}};
   };
   const auto decide = [&]() -> nlohmann::json {
@@ -153,6 +156,7 @@ int main(int argc, char** argv) {
   if (!total.failed.empty()) {
     std::cerr << kProgram << ": error: failed: " << joined(total.failed, ", ") << " ("
               << describe_tally(total, world.size()) << "); their errors are above\n";
+    world.error_line_printed();
     return 1;
   }
   std::cout << kProgram << ": every run of " << out << " is complete (" << describe_tally(total, world.size()) << ")\n";

@@ -48,6 +48,10 @@ class RankWorld {
   // out, so no worker waits forever.
   void stop_workers() const;
 
+  // Root: it has printed its one error line. Should the launcher then kill
+  // it because another rank exited first with the same error, it adds none.
+  void error_line_printed() const;
+
   // Collectives for a campaign, whose ranks each run whole runs. Every rank
   // must call them, in the same order.
   // Every rank gets rank 0's `text` (the others' argument is ignored).

@@ -25,13 +25,17 @@ bool started_by_mpi_launcher() {
 }
 
 // When a rank dies, the launcher kills the others with SIGTERM: rank 0 says
-// why in its one error line before it goes. Every file it wrote is whole
-// (written atomically), so the run folder stays valid.
+// why in its one error line before it goes, unless it has said its line
+// already. Every file it wrote is whole (written atomically), so the run
+// folder stays valid.
 std::string launcher_stop_line;
+volatile std::sig_atomic_t error_line_said = 0;
 
 extern "C" void explain_launcher_stop(int signal_number) {
-  const ssize_t ignored = write(STDERR_FILENO, launcher_stop_line.data(), launcher_stop_line.size());
-  (void)ignored;
+  if (!error_line_said) {
+    const ssize_t ignored = write(STDERR_FILENO, launcher_stop_line.data(), launcher_stop_line.size());
+    (void)ignored;
+  }
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
@@ -82,6 +86,8 @@ void RankWorld::serve(BatchEvaluator* local, const std::string& setup_error) con
 void RankWorld::stop_workers() const {
   if (size_ > 1) stop_spread_workers();
 }
+
+void RankWorld::error_line_printed() const { error_line_said = 1; }
 
 // Campaign texts are a few hundred bytes (a grid, a tally): far below int's range.
 std::string RankWorld::broadcast_from_root(const std::string& text) const {

@@ -376,7 +376,10 @@ int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& wo
       world.serve(nullptr, error);
       return 0;
     }
-    if (!error.empty()) std::cerr << program << ": error: " << error << '\n';
+    if (!error.empty()) {
+      std::cerr << program << ": error: " << error << '\n';
+      world.error_line_printed();
+    }
     world.stop_workers();
     return code;
   };
