@@ -229,6 +229,43 @@ TEST(CurlingSoaJoints, AnArmSettledAtItsLimitsMovesAgainWhenItsMotorsChange) {
   EXPECT_LT(moved.angle[1], held.angle[1]);
 }
 
+// Joint 0 held at its lower limit by its motor while joint 1 swings link 1
+// into the right wall at its motor speed. Until the tip touches, nothing
+// may slow joint 1: not the held motor's warm start when the solver takes
+// over from the joints' closed form, nor the wall rows of the corners as
+// they come within reach. At the first step off that speed the tip is at the
+// wall, and it never sinks deeper than the one slop the rows allow (a
+// corner that slipped past them would be 1.7 slops deep here, after the
+// position correction).
+TEST(CurlingSoaJoints, ALinkSwingingIntoAWallKeepsItsMotorSpeedUntilItTouches) {
+  SoaTableState start;
+  start.angle[0] = -kJoint0Limit;
+  start.angle[1] = kJoint0Limit;  // link 1 upright
+  start.ball_x = kBallStartX;
+  start.ball_y = kBallStartY;
+  SoaTable table(1);
+  table.set_state(0, start);
+  const double actions[2] = {-1.0, -1.0};
+  const double wall_face = kTableSize - kWallHalfThickness, skins = 2 * 0.01, slop = 0.005;
+  int touched = -1;  // the first step off the motor speed
+  for (int t = 0; t < 60; ++t) {
+    table.step(0, actions);
+    const SoaTableState s = table.state(0);
+    // Link 1's outer corners, from joint 1 along the link and across it.
+    const double q = s.angle[0], theta = s.angle[0] + s.angle[1];
+    const double joint_x = kTableCentre - std::sin(q), tip_x = joint_x - 0.9 * std::sin(theta);
+    const double gap = wall_face - (tip_x + kLinkHalfWidth * std::abs(std::cos(theta))) - skins;
+    ASSERT_GT(gap, -1.1 * slop) << "step " << t;
+    if (touched >= 0) continue;
+    ASSERT_NEAR(s.speed[0], 0.0, 1e-9) << "step " << t;
+    if (std::abs(s.speed[1] + 1.0) > 1e-9) {
+      touched = t;
+      EXPECT_LT(gap, 0.001) << "step " << t;
+    }
+  }
+  EXPECT_GT(touched, 20) << "link 1 never reached the wall, or left its motor speed at once";
+}
+
 GenomeMatrix random_genomes(std::size_t count, unsigned seed) {
   Random random(seed);
   GenomeMatrix genomes(count, kNetwork.genome_size());

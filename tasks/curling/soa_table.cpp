@@ -220,6 +220,17 @@ Contact ball_link_contact(const ArmPose& pose, int link, double bx, double by) {
   return c;
 }
 
+// The ball's separation from link k, through the broad phase: a far ball
+// gets kFarSeparation (and `c` is left unset), a near one its contact `c`.
+double ball_link_separation(const ArmPose& pose, int link, double bx, double by, Contact& c) {
+  const double centre = link == 0 ? kLink0Centre : kLink1Centre;
+  const double dx = bx - (joint_x(pose, link) + centre * pose.ux[link]);
+  const double dy = by - (joint_y(pose, link) + centre * pose.uy[link]);
+  if (dx * dx + dy * dy > kFarDistance * kFarDistance) return kFarSeparation;
+  c = ball_link_contact(pose, link, bx, by);
+  return c.s;
+}
+
 Contact ball_wall_contact(int wall, double bx, double by) {
   const Wall& w = kWalls[wall];
   Contact c;
@@ -507,14 +518,24 @@ struct Solver {
     return true;
   }
 
-  void solve(Velocity& v) {
-    for (int r = 0; r < count; ++r) {
+  // Rows from `first` on: the mass folded into their Jacobian and target,
+  // and their warm-start impulse applied.
+  void prepare(Velocity& v, int first) {
+    for (int r = first; r < count; ++r) {
       Row& row = rows[r];
       row.mj[0] = row.mass * row.jq[0], row.mj[1] = row.mass * row.jq[1];
       row.mj[2] = row.mass * row.jb[0], row.mj[3] = row.mass * row.jb[1], row.mj[4] = row.mass * row.jb[2];
       row.bias = row.mass * row.target;
-      apply(row, row.impulse, v);  // warm start
+      apply(row, row.impulse, v);
     }
+  }
+
+  void solve(Velocity& v) {
+    prepare(v, 0);
+    iterate(v);
+  }
+
+  void iterate(Velocity& v) {
     for (int iteration = 0; iteration < kSolverIterations; ++iteration) {
       // Resting and pinned contacts start from last step's impulses and
       // converge at once: stop when no impulse moves any more.
@@ -711,9 +732,13 @@ struct Sweep {
 };
 
 // Earliest fraction of the sweep at which the ball reaches the impact depth
-// against link k, by conservative advancement from the separation `s_from`
-// at the sweep's start; > 1 if it does not.
-double link_impact_time(const Sweep& sweep, int link, double s_from) {
+// against link k, by conservative advancement from the separations `s_from`
+// and `s_to` at the sweep's ends; > 1 if it does not. A sweep that ends clear
+// of that depth has no impact, as b2TimeOfImpact concludes when its
+// separation function is clear at the sweep's end: a ball riding on a link
+// then costs one separation, not an advancement.
+double link_impact_time(const Sweep& sweep, int link, double s_from, double s_to) {
+  if (s_to >= kImpactSeparation + kImpactTolerance) return 2.0;
   const double moved = length(sweep.b_to[0] - sweep.b_from[0], sweep.b_to[1] - sweep.b_from[1]);
   const double d0 = std::abs(sweep.q_to[0] - sweep.q_from[0]), d1 = std::abs(sweep.q_to[1] - sweep.q_from[1]);
   const double rate = moved + d0 * kReachFromBase[link] + (link == 1 ? d1 * kLink1Reach : 0.0);
@@ -810,13 +835,48 @@ struct Touches {
   }
 };
 
+// A link 1 corner near a wall, with its gap open and no impulse last step:
+// its rows stay out of the solve unless the solved joint speeds would close
+// the gap past one slop (its normal row's J dq >= target holds otherwise,
+// the row's impulse would be 0, and a solve is cheaper without it). Most
+// are the second corner of a link end pressed against a wall.
+struct CornerRows {
+  double jq_n[2], jq_t[2];  // normal and tangent Jacobians (the arm's only)
+  double target;            // of the normal row
+  int slot;
+};
+
+CornerRows corner_rows(const ArmPose& pose, const Contact& c, int slot) {
+  CornerRows corner;
+  point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, corner.jq_n);
+  point_jacobian(pose, 1, c.px, c.py, -c.ny, c.nx, corner.jq_t);
+  // Restitution 0; a corner may close its gap to one slop deep (where
+  // Box2D's position correction leaves it), no more.
+  corner.target = -std::max(c.s + kSlop, 0.0) / kStep;
+  corner.slot = slot;
+  return corner;
+}
+
+struct DeferredCorners {
+  CornerRows list[3 * 4];
+  int count = 0;
+  unsigned slots = 0;  // bit `slot` for each
+  // Whether joint speeds dq leave every deferred corner's gap open.
+  bool hold(const double* dq) const {
+    for (int k = 0; k < count; ++k)
+      if (!(list[k].jq_n[0] * dq[0] + list[k].jq_n[1] * dq[1] >= list[k].target)) return false;
+    return true;
+  }
+};
+
 // The step's joints alone (no contact): each joint goes to its motor speed,
 // or to its limit's speculative bound if the motor would cross it. That is
 // the solver's fixed point when a free joint's torque stays within the
 // motor's and a limited joint's motor pulls towards its limit (its limit
-// impulse then >= 0). Returns false, leaving t and the warm start
-// untouched, when it is not.
-bool joint_only(Table& t, const ArmMass& m, const double* motor, WarmStart& store) {
+// impulse then >= 0), and no deferred corner would close its gap. Returns
+// false, leaving t and the warm start untouched, when it is not.
+bool joint_only(Table& t, const ArmMass& m, const double* motor, const DeferredCorners& deferred,
+                WarmStart& store) {
   const double h = kStep, cap = kMaxMotorTorque * h;
   double target[2];
   int clamped[2] = {0, 0};  // -1 at the lower bound, +1 at the upper
@@ -832,10 +892,11 @@ bool joint_only(Table& t, const ArmMass& m, const double* motor, WarmStart& stor
     if (clamped[k] == 0 && std::abs(p[k]) > cap) return false;
     if (clamped[k] * p[k] > cap) return false;  // the limit would have to pull
   }
+  if (!deferred.hold(target)) return false;
   // Impulses for warm starting: a limited joint's motor at full torque
   // towards its target, the limit taking the rest.
   for (int k = 0; k < 2; ++k) {
-    const double motor_impulse = clamped[k] == 0 ? p[k] : -clamped[k] * cap;
+    const double motor_impulse = clamped[k] == 0 ? p[k] : clamped[k] * cap;
     store.keep(kMotorSlot + k, false, motor_impulse);
     for (int side = 0; side < 2; ++side) {
       if (!limit_row_near(t.q, k, side)) continue;
@@ -942,16 +1003,9 @@ void SoaTable::step(std::size_t i, const double* actions) {
   double ball_link_s[2];
   Touches touches;
   for (int link = 0; link < 2; ++link) {
-    const double centre = link == 0 ? kLink0Centre : kLink1Centre;
-    const double dx = t.bx - (joint_x(pose, link) + centre * pose.ux[link]);
-    const double dy = t.by - (joint_y(pose, link) + centre * pose.uy[link]);
-    if (dx * dx + dy * dy > kFarDistance * kFarDistance) {
-      ball_link_s[link] = kFarSeparation;
-      continue;
-    }
-    const Contact c = ball_link_contact(pose, link, t.bx, t.by);
-    ball_link_s[link] = c.s;
-    if (c.s < 0) touches.add(c, kBallLinkSlot + link, link);
+    Contact c;
+    ball_link_s[link] = ball_link_separation(pose, link, t.bx, t.by, c);
+    if (ball_link_s[link] < 0) touches.add(c, kBallLinkSlot + link, link);
   }
   const Corners corners = link1_corners(pose);
   for (int wall = 0; wall < kLinkWalls; ++wall) {
@@ -972,7 +1026,20 @@ void SoaTable::step(std::size_t i, const double* actions) {
   }
 
   WarmStart store(kept, warm_used_[i]);
-  if (touches.count == 0 && joint_only(t, m, motor, store)) {
+  DeferredCorners deferred;
+  for (int k = 0; k < touches.count; ++k) {
+    const Touches::Touch& touch = touches.list[k];
+    const bool open_gap = touch.c.s + kSlop > 0;
+    if (touch.body != Touches::kCorner || !open_gap || kept[2 * touch.slot] != 0.0 || kept[2 * touch.slot + 1] != 0.0)
+      continue;
+    deferred.list[deferred.count++] = corner_rows(pose, touch.c, touch.slot);
+    deferred.slots |= 1u << touch.slot;
+  }
+  const double none[3] = {0, 0, 0};
+  auto add_corner = [&](Solver& solver, const CornerRows& corner) {
+    add_contact(solver, corner.jq_n, none, corner.jq_t, none, kLinkWallFriction, corner.target, corner.slot, kept);
+  };
+  if (touches.count == deferred.count && joint_only(t, m, motor, deferred, store)) {
     // Done: the joints' fixed point, impulses kept.
   } else {
     Solver solver;
@@ -982,14 +1049,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
       const Touches::Touch& touch = touches.list[k];
       const Contact& c = touch.c;
       if (touch.body == Touches::kCorner) {
-        double jq_n[2], jq_t[2];
-        const double none[3] = {0, 0, 0};
-        point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq_n);
-        point_jacobian(pose, 1, c.px, c.py, -c.ny, c.nx, jq_t);
-        // Restitution 0; a corner may close its gap to one slop deep (where
-        // Box2D's position correction leaves it), no more.
-        add_contact(solver, jq_n, none, jq_t, none, kLinkWallFriction, -std::max(c.s + kSlop, 0.0) / h, touch.slot,
-                    kept);
+        if (!(deferred.slots >> touch.slot & 1u)) add_corner(solver, corner_rows(pose, c, touch.slot));
         continue;
       }
       const int link = touch.body == Touches::kWall ? -1 : touch.body;
@@ -1001,6 +1061,13 @@ void SoaTable::step(std::size_t i, const double* actions) {
                   restitution_target(approach), touch.slot, kept);
     }
     solver.solve(t.v);
+    if (!deferred.hold(t.v.dq)) {
+      // A deferred corner would close its gap: its rows join, from impulse 0.
+      const int first = solver.count;
+      for (int k = 0; k < deferred.count; ++k) add_corner(solver, deferred.list[k]);
+      solver.prepare(t.v, first);
+      solver.iterate(t.v);
+    }
     // A pinch (the ball squeezed between a link and a wall) may leave the
     // iterations short of convergence; the limits stay hard regardless.
     if (touches.count > 0)
@@ -1048,8 +1115,12 @@ void SoaTable::step(std::size_t i, const double* actions) {
       for (int link = 0; link < 2; ++link)
         s_from[link] = ball_link_contact(from, link, sweep.b_from[0], sweep.b_from[1]).s;
     }
+    // The sweep ends where the step does, at the pose the next step starts from.
+    const ArmPose to = cached_arm_pose(sweep.q_to[0], sweep.q_to[1], pose_cache);
     for (int link = 0; link < 2; ++link) {
-      const double f = link_impact_time(sweep, link, s_from[link]);
+      Contact end;
+      const double s_to = ball_link_separation(to, link, sweep.b_to[0], sweep.b_to[1], end);
+      const double f = link_impact_time(sweep, link, s_from[link], s_to);
       if (f < first) first = f, hit = 4 + link;
     }
     if (hit < 0) break;
