@@ -15,4 +15,17 @@ target_link_libraries(serene_curling PRIVATE serene_binding_curling)
 
 # The SoA physics has no original to match bit for bit, and -O3 changes no value here
 # (no fast-math, no contraction: the same run files, checked): 1 to 10 % faster (bench/README.md).
-set_source_files_properties(soa_table.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
+# It is also built for x86-64-v3 (AVX2, three-operand instructions) when the building
+# machine has it: -ffp-contract=off keeps FMA out, so every value stays the same (run files
+# compared), with 6 % fewer instructions. Turn SERENE_SOA_X86_64_V3 off for binaries that
+# must run on older processors.
+include(CheckCXXSourceRuns)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
+                      SERENE_BUILD_MACHINE_HAS_X86_64_V3)
+option(SERENE_SOA_X86_64_V3 "Build Curling's SoA physics for x86-64-v3 (same results, faster)"
+       ${SERENE_BUILD_MACHINE_HAS_X86_64_V3})
+set(soa_release_options -O3)
+if(SERENE_SOA_X86_64_V3)
+  list(APPEND soa_release_options -march=x86-64-v3)
+endif()
+set_source_files_properties(soa_table.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:${soa_release_options}>")

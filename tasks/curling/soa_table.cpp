@@ -857,6 +857,12 @@ CornerRows corner_rows(const ArmPose& pose, const Contact& c, int slot) {
   return corner;
 }
 
+// A link 1 corner's wall contact: the link's friction, no restitution.
+void add_corner(Solver& solver, const CornerRows& corner, const double* warm) {
+  const double none[3] = {0, 0, 0};
+  add_contact(solver, corner.jq_n, none, corner.jq_t, none, kLinkWallFriction, corner.target, corner.slot, warm);
+}
+
 struct DeferredCorners {
   CornerRows list[3 * 4];
   int count = 0;
@@ -1035,10 +1041,6 @@ void SoaTable::step(std::size_t i, const double* actions) {
     deferred.list[deferred.count++] = corner_rows(pose, touch.c, touch.slot);
     deferred.slots |= 1u << touch.slot;
   }
-  const double none[3] = {0, 0, 0};
-  auto add_corner = [&](Solver& solver, const CornerRows& corner) {
-    add_contact(solver, corner.jq_n, none, corner.jq_t, none, kLinkWallFriction, corner.target, corner.slot, kept);
-  };
   if (touches.count == deferred.count && joint_only(t, m, motor, deferred, store)) {
     // Done: the joints' fixed point, impulses kept.
   } else {
@@ -1049,7 +1051,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
       const Touches::Touch& touch = touches.list[k];
       const Contact& c = touch.c;
       if (touch.body == Touches::kCorner) {
-        if (!(deferred.slots >> touch.slot & 1u)) add_corner(solver, corner_rows(pose, c, touch.slot));
+        if (!(deferred.slots >> touch.slot & 1u)) add_corner(solver, corner_rows(pose, c, touch.slot), kept);
         continue;
       }
       const int link = touch.body == Touches::kWall ? -1 : touch.body;
@@ -1064,7 +1066,7 @@ void SoaTable::step(std::size_t i, const double* actions) {
     if (!deferred.hold(t.v.dq)) {
       // A deferred corner would close its gap: its rows join, from impulse 0.
       const int first = solver.count;
-      for (int k = 0; k < deferred.count; ++k) add_corner(solver, deferred.list[k]);
+      for (int k = 0; k < deferred.count; ++k) add_corner(solver, deferred.list[k], kept);
       solver.prepare(t.v, first);
       solver.iterate(t.v);
     }
