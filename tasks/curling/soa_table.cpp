@@ -664,7 +664,6 @@ struct Table {
 // penetration (Baumgarte), joints back inside their limits, until all are
 // within tolerance.
 void correct_positions(Table& t, unsigned manifolds, double* pose_cache) {
-  auto has = [&](int slot) { return (manifolds >> slot & 1u) != 0; };
   for (int iteration = 0; iteration < kMaxPositionIterations; ++iteration) {
     const ArmPose pose = cached_arm_pose(t.q[0], t.q[1], pose_cache);
     const ArmMass m = arm_mass(pose.cos_q1);
@@ -682,32 +681,33 @@ void correct_positions(Table& t, unsigned manifolds, double* pose_cache) {
       t.bx += ball_weight * c.nx * lambda * kInvBallMass;
       t.by += ball_weight * c.ny * lambda * kInvBallMass;
     };
-    const double none[2] = {0, 0};
-    for (int wall = 0; wall < 4; ++wall) {
-      if (!has(kBallWallSlot + wall)) continue;
-      const Contact c = ball_wall_contact(wall, t.bx, t.by);
-      if (c.s < 0) push(c, none, 1.0);
-    }
-    for (int link = 0; link < 2; ++link) {
-      if (!has(kBallLinkSlot + link)) continue;
-      const Contact c = ball_link_contact(pose, link, t.bx, t.by);
+    // The contacts in slot order: ball-wall, ball-link, then link 1's corners, wall by wall.
+    Corners corners;
+    if (manifolds >> kCornerSlot != 0) corners = link1_corners(pose);
+    for (unsigned bits = manifolds; bits != 0; bits &= bits - 1) {
+      const int slot = __builtin_ctz(bits);
+      if (slot < kBallLinkSlot) {
+        const double none[2] = {0, 0};
+        const Contact c = ball_wall_contact(slot - kBallWallSlot, t.bx, t.by);
+        if (c.s < 0) push(c, none, 1.0);
+        continue;
+      }
+      const int link = slot < kCornerSlot ? slot - kBallLinkSlot : 1;
+      const Contact c = slot < kCornerSlot
+                            ? ball_link_contact(pose, link, t.bx, t.by)
+                            : corner_wall_contact(corners, (slot - kCornerSlot) % 4, (slot - kCornerSlot) / 4);
       if (c.s >= 0) continue;
       double jq[2];
       point_jacobian(pose, link, c.px, c.py, c.nx, c.ny, jq);
-      jq[0] = -jq[0];
-      jq[1] = -jq[1];
-      push(c, jq, 1.0);
-    }
-    const Corners corners = link1_corners(pose);
-    for (int wall = 0; wall < kLinkWalls; ++wall)
-      for (int corner = 0; corner < 4; ++corner) {
-        if (!has(kCornerSlot + 4 * wall + corner)) continue;
-        const Contact c = corner_wall_contact(corners, corner, wall);
-        if (c.s >= 0) continue;
-        double jq[2];
-        point_jacobian(pose, 1, c.px, c.py, c.nx, c.ny, jq);
+      if (slot < kCornerSlot) {
+        // The ball's side of the contact: its velocity minus the link point's.
+        jq[0] = -jq[0];
+        jq[1] = -jq[1];
+        push(c, jq, 1.0);
+      } else {
         push(c, jq, 0.0);
       }
+    }
     for (int k = 0; k < 2; ++k) {
       double C = 0;
       if (t.q[k] <= kLimits[k].lower) C = std::clamp(t.q[k] - kLimits[k].lower + kAngularSlop, -kMaxAngularCorrection, 0.0);
