@@ -835,11 +835,7 @@ struct Touches {
   }
 };
 
-// A link 1 corner near a wall, with its gap open and no impulse last step:
-// its rows stay out of the solve unless the solved joint speeds would close
-// the gap past one slop (its normal row's J dq >= target holds otherwise,
-// the row's impulse would be 0, and a solve is cheaper without it). Most
-// are the second corner of a link end pressed against a wall.
+// The rows of a link 1 corner against a wall, before they join a solve.
 struct CornerRows {
   double jq_n[2], jq_t[2];  // normal and tangent Jacobians (the arm's only)
   double target;            // of the normal row
@@ -863,6 +859,11 @@ void add_corner(Solver& solver, const CornerRows& corner, const double* warm) {
   add_contact(solver, corner.jq_n, none, corner.jq_t, none, kLinkWallFriction, corner.target, corner.slot, warm);
 }
 
+// The link 1 corners near a wall with their gap open and no impulse last
+// step: their rows stay out of the solve unless the solved joint speeds
+// would close a gap past one slop. Otherwise each normal row's J dq >= target
+// holds, its impulse would stay 0, and the solve is cheaper without it. Most
+// are the second corner of a link end pressed against a wall.
 struct DeferredCorners {
   CornerRows list[3 * 4];
   int count = 0;
@@ -1120,8 +1121,8 @@ void SoaTable::step(std::size_t i, const double* actions) {
     // The sweep ends where the step does, at the pose the next step starts from.
     const ArmPose to = cached_arm_pose(sweep.q_to[0], sweep.q_to[1], pose_cache);
     for (int link = 0; link < 2; ++link) {
-      Contact end;
-      const double s_to = ball_link_separation(to, link, sweep.b_to[0], sweep.b_to[1], end);
+      Contact at_end;
+      const double s_to = ball_link_separation(to, link, sweep.b_to[0], sweep.b_to[1], at_end);
       const double f = link_impact_time(sweep, link, s_from[link], s_to);
       if (f < first) first = f, hit = 4 + link;
     }
