@@ -116,9 +116,9 @@ void CurlingEvaluator::run_slice(Tables& tables, const GenomeMatrix& genomes, st
     }
     moving.resize(kept);
   }
-  for (std::size_t i = 0; i < count; ++i) tables.observe(i, &observations[i * kObservationSize]);
   for (std::size_t i = 0; i < count; ++i) {
-    const double* observation = &observations[i * kObservationSize];
+    double observation[kObservationSize];
+    tables.observe(i, observation);
     for (int k = 0; k < kObservationSize; ++k)
       if (!std::isfinite(observation[k]))
         throw std::runtime_error("curling: non-finite simulation state for genome " + std::to_string(begin + i));

@@ -287,7 +287,7 @@ struct Row {
   double mass;
   double target;
   // mass J and mass target, for the sweep's shorter form of the same update
-  // (set once the target is known, by Solver::solve).
+  // (set once the target is known, by Solver::prepare).
   double mj[5];
   double bias;
   double lo, hi;
