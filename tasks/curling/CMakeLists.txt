@@ -1,4 +1,5 @@
 add_library(serene_task_curling STATIC
+  arm_against_corner.cpp
   box2d_table.cpp
   curling_evaluator.cpp
   outcome_statistics.cpp
@@ -28,4 +29,5 @@ set(soa_release_options -O3)
 if(SERENE_SOA_X86_64_V3)
   list(APPEND soa_release_options -march=x86-64-v3)
 endif()
-set_source_files_properties(soa_table.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:${soa_release_options}>")
+set_source_files_properties(soa_table.cpp arm_against_corner.cpp PROPERTIES
+                            COMPILE_OPTIONS "$<$<CONFIG:Release>:${soa_release_options}>")

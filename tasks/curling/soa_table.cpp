@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "tasks/curling/arm_against_corner.hpp"
 #include "tasks/curling/curling_spec.hpp"
 
 namespace serene::curling {
@@ -766,6 +767,9 @@ double limit_gap(const double* q, int k, int side) {
 bool limit_row_near(const double* q, int k, int side) { return limit_gap(q, k, side) <= 0.1; }
 // The joint speed towards that limit that closes its gap within one step (0 past it).
 double limit_closing_speed(const double* q, int k, int side) { return std::max(limit_gap(q, k, side), 0.0) / kStep; }
+bool any_limit_row_near(const double* q) {
+  return limit_row_near(q, 0, 0) || limit_row_near(q, 0, 1) || limit_row_near(q, 1, 0) || limit_row_near(q, 1, 1);
+}
 
 // The warm-start block of one table: this step's impulses replace last
 // step's (a step touches a few of the 2 x kSlots entries, the others stay 0),
@@ -832,6 +836,12 @@ struct Touches {
   void add(const Contact& c, int slot, int body) {
     list[count++] = {c, slot, body};
     slots |= 1u << slot;
+  }
+  // The touch in `slot`, which must be one of them.
+  const Touch& at(int slot) const {
+    int k = 0;
+    while (list[k].slot != slot) ++k;
+    return list[k];
   }
 };
 
@@ -915,6 +925,127 @@ bool joint_only(Table& t, const ArmMass& m, const double* motor, const DeferredC
   t.v.dq[0] = target[0];
   t.v.dq[1] = target[1];
   return true;
+}
+
+// The arm alone against one link 1 corner, with no limit within reach, in
+// closed form (arm_against_corner.hpp). Returns false, leaving t and the
+// warm start untouched, when no row state fits or a deferred corner would
+// close its gap: the sweeps then take the step.
+bool one_corner(Table& t, const ArmMass& m, const double* motor, const CornerRows& corner, const double* warm,
+                const DeferredCorners& deferred, WarmStart& store) {
+  const ArmCornerRows rows{{m.i00, m.i01, m.i11},
+                           {t.v.dq[0], t.v.dq[1]},
+                           {motor[0], motor[1]},
+                           kMaxMotorTorque * kStep,
+                           {corner.jq_n[0], corner.jq_n[1]},
+                           corner.target,
+                           {corner.jq_t[0], corner.jq_t[1]},
+                           kLinkWallFriction};
+  const double last[4] = {warm[2 * kMotorSlot], warm[2 * (kMotorSlot + 1)], warm[2 * corner.slot],
+                          warm[2 * corner.slot + 1]};
+  ArmCornerSolution solution;
+  if (!solve_arm_against_corner(rows, last, solution) || !deferred.hold(solution.speed)) return false;
+  for (int k = 0; k < 2; ++k) store.keep(kMotorSlot + k, false, solution.motor_impulse[k]);
+  store.keep(corner.slot, true, solution.tangent_impulse);
+  store.keep(corner.slot, false, solution.normal_impulse);
+  t.v.dq[0] = solution.speed[0];
+  t.v.dq[1] = solution.speed[1];
+  return true;
+}
+
+// The ball alone against one wall: its normal row moves only the ball's
+// speed along the normal (the contact point lies on it) and its friction row
+// only the tangential speed and the spin, so each is solved exactly once,
+// the normal first for the friction's bound.
+void ball_on_one_wall(Velocity& v, const Contact& c, double bx, double by, int slot, WarmStart& store) {
+  const double rx = c.px - bx, ry = c.py - by, tx = -c.ny, ty = c.nx;
+  const double arm_n = cross(rx, ry, c.nx, c.ny), arm_t = cross(rx, ry, tx, ty);
+  const double approach = c.nx * v.vx + c.ny * v.vy + arm_n * v.spin;
+  const double normal = std::max(0.0, (restitution_target(approach) - approach) /
+                                          (kInvBallMass + arm_n * arm_n * kInvBallInertia));
+  v.vx += c.nx * normal * kInvBallMass;
+  v.vy += c.ny * normal * kInvBallMass;
+  v.spin += arm_n * normal * kInvBallInertia;
+  const double slip = tx * v.vx + ty * v.vy + arm_t * v.spin, bound = kBallWallFriction * normal;
+  const double friction = std::clamp(-slip / (kInvBallMass + arm_t * arm_t * kInvBallInertia), -bound, bound);
+  v.vx += tx * friction * kInvBallMass;
+  v.vy += ty * friction * kInvBallMass;
+  v.spin += arm_t * friction * kInvBallInertia;
+  store.keep(slot, false, normal);
+  store.keep(slot, true, friction);
+}
+
+// The sequential-impulse solve of the joints' rows (if `joints`) and of the
+// touches in `slots`, deferred corners rejoining when needed.
+void solve_rows(Table& t, const ArmMass& m, const ArmPose& pose, const double* motor, const Touches& touches,
+                unsigned slots, bool joints, const DeferredCorners& deferred, const double* kept, WarmStart& store) {
+  Solver solver;
+  solver.mass = &m;
+  if (joints) add_joint_rows(solver, t.q, motor, kept);
+  for (int k = 0; k < touches.count; ++k) {
+    const Touches::Touch& touch = touches.list[k];
+    if (!(slots >> touch.slot & 1u) || (deferred.slots >> touch.slot & 1u)) continue;
+    const Contact& c = touch.c;
+    if (touch.body == Touches::kCorner) {
+      add_corner(solver, corner_rows(pose, c, touch.slot), kept);
+      continue;
+    }
+    const int link = touch.body == Touches::kWall ? -1 : touch.body;
+    double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
+    ball_rows(pose, link, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
+    ball_rows(pose, link, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
+    const double approach = jq_n[0] * t.v.dq[0] + jq_n[1] * t.v.dq[1] + c.nx * t.v.vx + c.ny * t.v.vy;
+    add_contact(solver, jq_n, jb_n, jq_t, jb_t, link < 0 ? kBallWallFriction : kBallLinkFriction,
+                restitution_target(approach), touch.slot, kept);
+  }
+  solver.solve(t.v);
+  if (joints && !deferred.hold(t.v.dq)) {
+    // A deferred corner would close its gap: its rows join, from impulse 0.
+    const int first = solver.count;
+    for (int k = 0; k < deferred.count; ++k) add_corner(solver, deferred.list[k], kept);
+    solver.prepare(t.v, first);
+    solver.iterate(t.v);
+  }
+  // A pinch (the ball squeezed between a link and a wall) may leave the
+  // iterations short of convergence; the limits stay hard regardless.
+  if (joints && touches.count > 0)
+    for (int k = 0; k < 2; ++k)
+      t.v.dq[k] = std::clamp(t.v.dq[k], -limit_closing_speed(t.q, k, 0), limit_closing_speed(t.q, k, 1));
+  for (int r = 0; r < solver.count; ++r) {
+    const Row& row = solver.rows[r];
+    store.keep(row.slot, row.friction, row.impulse);
+  }
+}
+
+constexpr unsigned kBallWallSlots = 0xFu << kBallWallSlot, kBallLinkSlots = 0x3u << kBallLinkSlot,
+                   kCornerSlots = 0xFFFu << kCornerSlot;
+bool one_bit(unsigned bits) { return bits != 0 && (bits & (bits - 1)) == 0; }
+
+// The arm's island when the ball touches no link: the joints' closed form
+// without a pressing corner, the one-corner closed form with one, else the sweeps.
+void solve_arm_alone(Table& t, const ArmMass& m, const ArmPose& pose, const double* motor, const Touches& touches,
+                     const DeferredCorners& deferred, const double* kept, WarmStart& store) {
+  const unsigned corners = touches.slots & kCornerSlots, pressing = corners & ~deferred.slots;
+  if (pressing == 0 && joint_only(t, m, motor, deferred, store)) return;
+  if (one_bit(pressing) && !any_limit_row_near(t.q)) {
+    const Touches::Touch& touch = touches.at(__builtin_ctz(pressing));
+    if (one_corner(t, m, motor, corner_rows(pose, touch.c, touch.slot), kept, deferred, store)) return;
+  }
+  solve_rows(t, m, pose, motor, touches, corners, true, deferred, kept, store);
+}
+
+// The ball's island when it touches no link: nothing, one wall in closed
+// form, or the sweeps for a ball in a corner of the table.
+void solve_ball_alone(Table& t, const ArmMass& m, const ArmPose& pose, const Touches& touches,
+                      const DeferredCorners& deferred, const double* kept, WarmStart& store) {
+  const unsigned walls = touches.slots & kBallWallSlots;
+  if (walls == 0) return;
+  if (one_bit(walls)) {
+    const Touches::Touch& touch = touches.at(__builtin_ctz(walls));
+    ball_on_one_wall(t.v, touch.c, t.bx, t.by, touch.slot, store);
+    return;
+  }
+  solve_rows(t, m, pose, nullptr, touches, walls, false, deferred, kept, store);
 }
 
 }  // namespace
@@ -1042,44 +1173,14 @@ void SoaTable::step(std::size_t i, const double* actions) {
     deferred.list[deferred.count++] = corner_rows(pose, touch.c, touch.slot);
     deferred.slots |= 1u << touch.slot;
   }
-  if (touches.count == deferred.count && joint_only(t, m, motor, deferred, store)) {
-    // Done: the joints' fixed point, impulses kept.
+  if (touches.slots & kBallLinkSlots) {
+    // The ball on a link couples every row: one solve.
+    solve_rows(t, m, pose, motor, touches, touches.slots, true, deferred, kept, store);
   } else {
-    Solver solver;
-    solver.mass = &m;
-    add_joint_rows(solver, t.q, motor, kept);
-    for (int k = 0; k < touches.count; ++k) {
-      const Touches::Touch& touch = touches.list[k];
-      const Contact& c = touch.c;
-      if (touch.body == Touches::kCorner) {
-        if (!(deferred.slots >> touch.slot & 1u)) add_corner(solver, corner_rows(pose, c, touch.slot), kept);
-        continue;
-      }
-      const int link = touch.body == Touches::kWall ? -1 : touch.body;
-      double jq_n[2], jb_n[3], jq_t[2], jb_t[3];
-      ball_rows(pose, link, c, t.bx, t.by, c.nx, c.ny, jq_n, jb_n);
-      ball_rows(pose, link, c, t.bx, t.by, -c.ny, c.nx, jq_t, jb_t);
-      const double approach = jq_n[0] * t.v.dq[0] + jq_n[1] * t.v.dq[1] + c.nx * t.v.vx + c.ny * t.v.vy;
-      add_contact(solver, jq_n, jb_n, jq_t, jb_t, link < 0 ? kBallWallFriction : kBallLinkFriction,
-                  restitution_target(approach), touch.slot, kept);
-    }
-    solver.solve(t.v);
-    if (!deferred.hold(t.v.dq)) {
-      // A deferred corner would close its gap: its rows join, from impulse 0.
-      const int first = solver.count;
-      for (int k = 0; k < deferred.count; ++k) add_corner(solver, deferred.list[k], kept);
-      solver.prepare(t.v, first);
-      solver.iterate(t.v);
-    }
-    // A pinch (the ball squeezed between a link and a wall) may leave the
-    // iterations short of convergence; the limits stay hard regardless.
-    if (touches.count > 0)
-      for (int k = 0; k < 2; ++k)
-        t.v.dq[k] = std::clamp(t.v.dq[k], -limit_closing_speed(t.q, k, 0), limit_closing_speed(t.q, k, 1));
-    for (int r = 0; r < solver.count; ++r) {
-      const Row& row = solver.rows[r];
-      store.keep(row.slot, row.friction, row.impulse);
-    }
+    // The arm and the ball apart, two islands in Box2D's terms, each solved
+    // alone, most steps in closed form.
+    solve_arm_alone(t, m, pose, motor, touches, deferred, kept, store);
+    solve_ball_alone(t, m, pose, touches, deferred, kept, store);
   }
   const bool warm_changed = store.finish();
   const unsigned manifolds = touches.slots;
