@@ -9,7 +9,8 @@
 // the solution is one of a few dozen row states: they are tried in turn,
 // last step's first, and the first whose free impulses stay within their
 // bounds and whose rows at a bound are pushed there by their velocity is it.
-// That is the fixed point the sequential-impulse sweeps converge to.
+// That is a fixed point of the sequential-impulse sweeps: the one they
+// converge to whenever there is only one (always without friction).
 
 namespace serene::curling {
 
