@@ -46,7 +46,9 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(algorithms)
+add_subdirectory(experiment)
 add_subdirectory(tasks)
+add_subdirectory(apps/campaign)
 
 if(SERENE_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -7,7 +7,7 @@
 # Usage: scripts/bench-campaign-ranks.sh   (TASK, ALGOS, SEEDS, BUDGET, ROUNDS, MPIRUN override)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-binary="$root/build/tasks/campaign/serene_campaign"
+binary="$root/build/apps/campaign/serene_campaign"
 [[ -x "$binary" ]] || { echo "build serene_campaign first (scripts/build.sh, MPI found)" >&2; exit 1; }
 grid=(--tasks "${TASK:-hardmaze}" --algos "${ALGOS:-ns}" --seeds "${SEEDS:-1-4}" --budget "${BUDGET:-10000}")
 rounds=${ROUNDS:-2}

@@ -11,6 +11,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
 budget=${BUDGET:-20000}
 out="$root/runs/default/budget_$budget"
-"$root/build/tasks/campaign/serene_campaign" --tasks redarm --algos serene,ns,rnd --seeds "${SEEDS:-1-3}" \
+"$root/build/apps/campaign/serene_campaign" --tasks redarm --algos serene,ns,rnd --seeds "${SEEDS:-1-3}" \
   --budget "$budget" --out "$out"
 /usr/bin/python3 "$root/scripts/plot_campaign.py" "$out"

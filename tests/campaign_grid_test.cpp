@@ -8,10 +8,10 @@
 #include <fstream>
 #include <set>
 
-#include "tasks/campaign/campaign_grid.hpp"
-#include "tasks/campaign/run_command.hpp"
-#include "tasks/campaign/run_folder.hpp"
-#include "tasks/campaign/worker_share.hpp"
+#include "apps/campaign/campaign_grid.hpp"
+#include "apps/campaign/run_command.hpp"
+#include "apps/campaign/run_folder.hpp"
+#include "apps/campaign/worker_share.hpp"
 
 namespace serene {
 namespace {

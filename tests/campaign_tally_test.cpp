@@ -2,7 +2,7 @@
 // line, failed runs named in rank order, and the runs never started.
 #include <gtest/gtest.h>
 
-#include "tasks/campaign/campaign_tally.hpp"
+#include "apps/campaign/campaign_tally.hpp"
 
 namespace serene {
 namespace {

@@ -14,7 +14,7 @@
 #include "support/child_process.hpp"
 #include "support/folder_snapshot.hpp"
 #include "support/task_binary_test.hpp"
-#include "tasks/experiment/checkpoint_file.hpp"
+#include "experiment/checkpoint_file.hpp"
 
 namespace serene {
 namespace {

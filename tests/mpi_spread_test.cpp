@@ -13,7 +13,7 @@
 #include "support/mpi_launch.hpp"
 #include "support/task_binary_test.hpp"
 #include "support/thread_identity.hpp"
-#include "tasks/experiment/csv.hpp"
+#include "experiment/csv.hpp"
 
 namespace serene {
 namespace {

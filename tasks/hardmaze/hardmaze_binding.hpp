@@ -1,6 +1,6 @@
 #pragma once
 // HardMaze as a task of the shared command line (serene_hardmaze, serene_campaign).
-#include "tasks/experiment/task_binary.hpp"
+#include "experiment/task_binary.hpp"
 
 namespace serene {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "tasks/experiment/csv.hpp"
+#include "experiment/csv.hpp"
 
 namespace serene::testing {
 

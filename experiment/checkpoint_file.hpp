@@ -1,0 +1,53 @@
+#pragma once
+// checkpoint.bin: what a run needs to continue after it was stopped. It holds
+// the run's identity (task, algorithm, result-relevant settings, command-line
+// arguments) and its evaluation journal. Little-endian binary, doubles bit
+// for bit, a checksum at the end:
+//
+//   magic "SERENECK"              8 bytes
+//   format version                u32 (kCheckpointVersion)
+//   task, algorithm, settings     strings: u32 length + bytes; settings is
+//                                 config.json without "threads", as JSON
+//   arguments                     u32 count, then that many strings
+//   evaluations                   u64
+//   simulated seconds             f64 (time spent simulating them)
+//   batches                       u64 count, then per batch: u64 size,
+//                                 u64 genome hash, size x (f64 bd_x,
+//                                 f64 bd_y, f64 reward, i32 area)
+//   checksum                      u64, Hash64 of every byte before it
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "experiment/evaluation_journal.hpp"
+
+namespace serene {
+
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr const char* kCheckpointFileName = "checkpoint.bin";
+
+struct Checkpoint {
+  std::string task;
+  std::string algorithm;
+  std::string settings;                // JSON text
+  std::vector<std::string> arguments;  // argv[1..] of the run
+  double simulated_seconds = 0.0;
+  EvaluationJournal journal;
+};
+
+// A file that is not a readable checkpoint of this format.
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string encode_checkpoint(const Checkpoint& checkpoint);
+// Throws CheckpointError: bad magic, other format version, truncated, or corrupt.
+Checkpoint decode_checkpoint(const std::string& bytes);
+
+// Atomically (temporary file + rename); throws std::runtime_error.
+void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
+// Throws CheckpointError naming the path.
+Checkpoint read_checkpoint(const std::string& path);
+
+}  // namespace serene

@@ -1,0 +1,49 @@
+#include "experiment/evaluation_journal.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "experiment/hash64.hpp"
+
+namespace serene {
+
+std::uint64_t hash_genomes(const GenomeMatrix& genomes) {
+  Hash64 hash;
+  const double* genes = genomes.data();
+  for (std::size_t g = 0; g < genomes.rows() * genomes.genome_size(); ++g) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &genes[g], sizeof bits);
+    hash.add(bits);
+  }
+  return hash.value();
+}
+
+void EvaluationJournal::append(std::uint64_t genome_hash, const Evaluations& outcomes) {
+  batches_.push_back({outcomes.size(), genome_hash});
+  first_.push_back(reward_.size());
+  bd_.insert(bd_.end(), outcomes.bd.begin(), outcomes.bd.end());
+  reward_.insert(reward_.end(), outcomes.reward.begin(), outcomes.reward.end());
+  area_.insert(area_.end(), outcomes.area.begin(), outcomes.area.end());
+}
+
+void EvaluationJournal::copy_outcomes(std::size_t b, Evaluations& out) const {
+  const std::size_t first = first_[b], size = batches_[b].size;
+  out.resize(size, 0);
+  std::copy_n(bd_.begin() + 2 * first, 2 * size, out.bd.begin());
+  std::copy_n(reward_.begin() + first, size, out.reward.begin());
+  std::copy_n(area_.begin() + first, size, out.area.begin());
+}
+
+bool EvaluationJournal::operator==(const EvaluationJournal& other) const {
+  if (batches_.size() != other.batches_.size()) return false;
+  for (std::size_t b = 0; b < batches_.size(); ++b)
+    if (batches_[b].size != other.batches_[b].size || batches_[b].genome_hash != other.batches_[b].genome_hash)
+      return false;
+  // Bitwise, so that the comparison is exact for every double.
+  const auto same_bytes = [](const auto& a, const auto& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+  };
+  return same_bytes(bd_, other.bd_) && same_bytes(reward_, other.reward_) && same_bytes(area_, other.area_);
+}
+
+}  // namespace serene
