@@ -10,7 +10,7 @@
 #include "tasks/curling/box2d_table.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
 #include "tasks/curling/outcome_statistics.hpp"
-#include "tasks/curling/soa_table.hpp"
+#include "tasks/curling/soa_tables.hpp"
 
 namespace serene::curling {
 namespace {
@@ -21,8 +21,8 @@ constexpr double kStill[2] = {0.0, 0.0};
 const double kDamping = 1.0 / (1.0 + static_cast<double>(kTimeStep) * kBallLinearDamping);
 
 // The ball alone at a table-frame position and velocity, the arm at rest upright.
-SoaTable table_with_ball(double x, double y, double vx, double vy) {
-  SoaTable table(1);
+SoaTables table_with_ball(double x, double y, double vx, double vy) {
+  SoaTables table(1);
   SoaTableState state;
   state.ball_x = x + kTableCentre;
   state.ball_y = y + kTableCentre;
@@ -56,7 +56,7 @@ Bounce first_bounce(Step step, Read read, int steps) {
 }
 
 Bounce soa_bounce(double vx, double vy) {
-  SoaTable table = table_with_ball(-1.0, -0.8, vx, vy);
+  SoaTables table = table_with_ball(-1.0, -0.8, vx, vy);
   Bounce b = first_bounce([&] { table.step(0, kStill); },
                           [&](double* v) {
                             const SoaTableState s = table.state(0);
@@ -95,7 +95,7 @@ TEST(CurlingSoaContact, BallIntoAWallAboveTheThresholdBouncesWithRestitution) {
 // Box2D's position correction tolerates, and rests there as in Box2D: centre
 // between 1.5 - 0.05 (wall) - 0.01 (skin) - 0.15 (radius) = 1.29 and one slop deeper.
 TEST(CurlingSoaContact, BallIntoAWallBelowTheThresholdStopsAgainstIt) {
-  SoaTable soa = table_with_ball(-1.0, -0.8, -0.5, 0.0);
+  SoaTables soa = table_with_ball(-1.0, -0.8, -0.5, 0.0);
   Box2dTable box2d;
   box2d.place_ball(-1.0, -0.8, -0.5, 0.0);
   for (int t = 0; t < 240; ++t) {
@@ -141,7 +141,7 @@ TEST(CurlingSoaContact, ABallStruckByTheArmLeavesAsInBox2d) {
   for (double joint0 : {0.0, 1.0}) {
     SCOPED_TRACE("joint 0 at " + std::to_string(joint0));
     const double actions[2] = {joint0, 1.0};
-    SoaTable soa(1);
+    SoaTables soa(1);
     Box2dTable box2d;
     int moving = 0;
     for (int t = 0; t < 40 && moving < 3; ++t) {
@@ -166,13 +166,13 @@ TEST(CurlingSoaContact, ABallStruckByTheArmLeavesAsInBox2d) {
 // 0.1 wide, at table x = 0) must never get its centre past the link's near
 // face, and end up thrown back.
 TEST(CurlingSoaContact, AFastBallNeverTunnels) {
-  SoaTable wall = table_with_ball(-1.0, -0.8, -100.0, 0.0);
+  SoaTables wall = table_with_ball(-1.0, -0.8, -100.0, 0.0);
   for (int t = 0; t < 3; ++t) {
     wall.step(0, kStill);
     EXPECT_GT(wall.state(0).ball_x - kTableCentre, -1.30) << "step " << t;
   }
   EXPECT_GT(wall.state(0).ball_vx, 0);
-  SoaTable link = table_with_ball(-0.6, -0.1, 30.0, 0.0);
+  SoaTables link = table_with_ball(-0.6, -0.1, 30.0, 0.0);
   for (int t = 0; t < 5; ++t) {
     link.step(0, kStill);
     EXPECT_LT(link.state(0).ball_x - kTableCentre, -kLinkHalfWidth) << "step " << t;
@@ -186,7 +186,7 @@ TEST(CurlingSoaContact, AFastBallNeverTunnels) {
 TEST(CurlingSoaJoints, LimitsHoldAndAreReached) {
   for (double direction : {1.0, -1.0}) {
     const double actions[2] = {direction, -direction};
-    SoaTable table(1);
+    SoaTables table(1);
     for (int t = 0; t < 300; ++t) {
       table.step(0, actions);
       const SoaTableState s = table.state(0);
@@ -211,7 +211,7 @@ TEST(CurlingSoaJoints, AnArmSettledAtItsLimitsMovesAgainWhenItsMotorsChange) {
   // Both joints driven into their limits, the ball untouched: within 200
   // steps the table stops changing (it is settled, its steps skipped).
   const double into_limits[2] = {-1.0, 1.0}, away[2] = {1.0, -1.0};
-  SoaTable table(1);
+  SoaTables table(1);
   for (int t = 0; t < 200; ++t) table.step(0, into_limits);
   const SoaTableState held = table.state(0);
   EXPECT_NEAR(held.angle[0], -kJoint0Limit, 1e-6);
@@ -243,7 +243,7 @@ TEST(CurlingSoaJoints, ALinkSwingingIntoAWallKeepsItsMotorSpeedUntilItTouches) {
   start.angle[1] = kJoint0Limit;  // link 1 upright
   start.ball_x = kBallStartX;
   start.ball_y = kBallStartY;
-  SoaTable table(1);
+  SoaTables table(1);
   table.set_state(0, start);
   const double actions[2] = {-1.0, -1.0};
   const double wall_face = kTableSize - kWallHalfThickness, skins = 2 * 0.01, slop = 0.005;
@@ -290,11 +290,11 @@ TEST(CurlingSoa, BitIdenticalOnOneAndTwoThreadsAndAnywhereInTheBatch) {
   EXPECT_EQ(one.bd[7], one.bd[41]);
 }
 
-// A settled table leaves the evaluator's lockstep, controller included. Each
+// A settled table leaves the evaluator's batch, controller included. Each
 // genome run alone, its controller called on every step, must end where the
 // evaluator put it; the sample has tables settling mid-episode while the rest
 // of their slice moves on.
-TEST(CurlingSoa, SettledTablesLeaveTheLockstepWithTheSameResults) {
+TEST(CurlingSoa, SettledTablesLeaveTheBatchWithTheSameResults) {
   const GenomeMatrix genomes = random_genomes(40, 11);
   CurlingSettings settings;
   Evaluations evaluated;
@@ -303,7 +303,7 @@ TEST(CurlingSoa, SettledTablesLeaveTheLockstepWithTheSameResults) {
   std::vector<double> scratch(controller.scratch_size());
   int settled_early = 0;
   for (std::size_t g = 0; g < genomes.rows(); ++g) {
-    SoaTable table(1);
+    SoaTables table(1);
     double observation[kObservationSize], actions[kActionSize];
     table.observe(0, observation);
     int settled_at = -1;

@@ -1,9 +1,19 @@
-add_library(serene_task_curling STATIC
+# The SoA backend's physics: SoaTables and the phases of its step.
+set(soa_physics_sources
   arm_against_corner.cpp
+  soa_active_set.cpp
+  soa_closed_forms.cpp
+  soa_islands.cpp
+  soa_position_correction.cpp
+  soa_tables.cpp
+  soa_time_of_impact.cpp
+  soa_touches.cpp
+)
+add_library(serene_task_curling STATIC
   box2d_table.cpp
   curling_evaluator.cpp
   outcome_statistics.cpp
-  soa_table.cpp
+  ${soa_physics_sources}
 )
 target_link_libraries(serene_task_curling PUBLIC serene_engine PRIVATE serene_algorithms box2d::box2d)
 
@@ -29,5 +39,5 @@ set(soa_release_options -O3)
 if(SERENE_SOA_X86_64_V3)
   list(APPEND soa_release_options -march=x86-64-v3)
 endif()
-set_source_files_properties(soa_table.cpp arm_against_corner.cpp PROPERTIES
+set_source_files_properties(${soa_physics_sources} PROPERTIES
                             COMPILE_OPTIONS "$<$<CONFIG:Release>:${soa_release_options}>")

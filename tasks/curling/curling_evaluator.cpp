@@ -7,7 +7,7 @@
 #include "engine/parallel.hpp"
 #include "engine/reward_areas.hpp"
 #include "tasks/curling/box2d_table.hpp"
-#include "tasks/curling/soa_table.hpp"
+#include "tasks/curling/soa_tables.hpp"
 
 namespace serene::curling {
 
@@ -18,7 +18,7 @@ constexpr std::size_t kBox2dSliceSize = 4;
 constexpr std::size_t kSoaSliceSize = 8;
 }  // namespace
 
-// A slice of Box2D worlds behind the SoA table's interface.
+// A slice of Box2D worlds behind the SoA tables' interface.
 class Box2dSlice {
  public:
   explicit Box2dSlice(std::size_t count) {
@@ -69,7 +69,7 @@ void CurlingEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
     const std::size_t count = std::min(slice_size, genomes.rows() - s * slice_size);
     if (soa) {
       if (soa_slices_.size() <= s) soa_slices_.resize(s + 1);
-      if (!soa_slices_[s] || soa_slices_[s]->size() != count) soa_slices_[s] = std::make_unique<SoaTable>(count);
+      if (!soa_slices_[s] || soa_slices_[s]->size() != count) soa_slices_[s] = std::make_unique<SoaTables>(count);
     } else {
       if (box2d_slices_.size() <= s) box2d_slices_.resize(s + 1);
       if (!box2d_slices_[s] || box2d_slices_[s]->size() != count)
@@ -93,7 +93,7 @@ void CurlingEvaluator::run_slice(Tables& tables, const GenomeMatrix& genomes, st
   std::vector<double> actions(count * kActionSize);
   // The tables still moving, their genomes and observations packed in that
   // order: a settled table is at rest for the rest of the episode, so it
-  // leaves the lockstep, controller included.
+  // leaves the batch, controller included.
   std::vector<std::size_t> moving(count);
   std::vector<double> moving_genomes(genomes.row(begin), genomes.row(begin) + count * genome_size);
   tables.reset();

@@ -11,9 +11,9 @@
 namespace serene::curling {
 
 class Box2dSlice;
-class SoaTable;
+class SoaTables;
 
-// soa: the hand-written lockstep physics (the default); box2d: the reference.
+// soa: the hand-written physics (the default); box2d: the reference.
 enum class Backend { soa, box2d };
 Backend parse_backend(const std::string& name);  // throws std::invalid_argument
 const char* backend_name(Backend backend);
@@ -33,7 +33,8 @@ class CurlingEvaluator : public BatchEvaluator {
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override;
 
  private:
-  // The episode loop of both backends: a slice's tables stepped in lockstep.
+  // The episode loop of both backends: a slice's tables take each env step
+  // together, the controller batched over them, each table stepped on its own.
   template <class Tables>
   void run_slice(Tables& tables, const GenomeMatrix& genomes, std::size_t begin, Evaluations& out) const;
 
@@ -42,7 +43,7 @@ class CurlingEvaluator : public BatchEvaluator {
   ProblemInfo problem_;
   // One set of tables per slice of the batch, reused across batches.
   std::vector<std::unique_ptr<Box2dSlice>> box2d_slices_;
-  std::vector<std::unique_ptr<SoaTable>> soa_slices_;
+  std::vector<std::unique_ptr<SoaTables>> soa_slices_;
 };
 
 }  // namespace serene::curling

@@ -1,7 +1,7 @@
 #pragma once
 // The fast Curling backend: hand-written 2-D contact physics for exactly this
-// scene, a slice of tables stored as structure of arrays (one entry per
-// individual) and stepped in lockstep.
+// scene. A set of tables is stored as structure of arrays (one entry per
+// table, one array per state variable); each table is stepped on its own.
 //
 // The arm lives in joint space (q, dq): its two revolute joints hold exactly,
 // so only the motors, the limits and the contacts are constraint rows, solved
@@ -14,6 +14,10 @@
 // sink deeper than 3 slops within a step is stopped at that depth and the
 // impact solved against the struck link as a free body, as Box2D's
 // time-of-impact sub-step does (its joints are not part of that sub-step).
+//
+// A step's phases, one file each: soa_touches (the contacts at the start),
+// soa_islands (the velocity solve: soa_contact_solver, soa_active_set,
+// soa_closed_forms), soa_position_correction, soa_time_of_impact.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -27,9 +31,9 @@ struct SoaTableState {
   double ball_x = 0, ball_y = 0, ball_vx = 0, ball_vy = 0, ball_spin = 0;
 };
 
-class SoaTable {
+class SoaTables {
  public:
-  explicit SoaTable(std::size_t count);
+  explicit SoaTables(std::size_t count);
 
   std::size_t size() const { return q0_.size(); }
   // Every table back at the start, at rest.
@@ -48,26 +52,21 @@ class SoaTable {
   // Places table i in a given state (scenario tests); contacts start cold.
   void set_state(std::size_t i, const SoaTableState& state);
 
-  // Contact slots: motors, limits, ball-wall, ball-link, link 1 corner-wall;
-  // each holds a normal and a tangent impulse kept for warm starting.
-  static constexpr int kSlots = 2 + 4 + 4 + 2 + 12;
-
  private:
   std::vector<double> q0_, q1_, dq0_, dq1_;
   std::vector<double> ball_x_, ball_y_, ball_vx_, ball_vy_, ball_spin_;
   // Joint-speed offsets Box2D reports after a time-of-impact knock-back.
   std::vector<double> knock0_, knock1_;
-  // [individual][2 slot + tangent]: a step reads and rewrites one table's block.
+  // [table][warm-start block] (soa_warm_start.hpp): a step reads and rewrites one table's block.
   std::vector<double> warm_;
-  // [individual]: bit e set if warm_ entry e of its block may be nonzero.
+  // [table]: bit e set if warm_ entry e of its block may be nonzero.
   std::vector<std::uint64_t> warm_used_;
-  // [individual]: 1 once a step left the whole table as it found it, bit for
+  // [table]: 1 once a step left the whole table as it found it, bit for
   // bit; every later step under the same motor speeds would too, so they are
-  // skipped. [individual][2]: the motor speeds of the table's last step.
+  // skipped. [table][2]: the motor speeds of the table's last step.
   std::vector<unsigned char> settled_;
   std::vector<double> settled_motor_;
-  // [individual][q0, q1, sin q0, cos q0, sin q1, cos q1]: the last pose computed.
-  static constexpr int kPoseCacheSize = 6;
+  // [table][pose cache] (soa_arm.hpp): the last pose computed.
   std::vector<double> pose_cache_;
 };
 
