@@ -75,6 +75,25 @@ struct FreeRows {
   }
 };
 
+// The step's impulses taken, and v moved by them, if they are within their
+// bounds (to the convergence tolerance); else nothing is.
+bool take_within_bounds(Solver& solver, const double* impulse, Velocity& v) {
+  for (int r = 0; r < solver.count; ++r) {
+    const Row& row = solver.rows[r];
+    const double lo = row.friction ? -row.mu * impulse[r + 1] : row.lo;
+    const double hi = row.friction ? row.mu * impulse[r + 1] : row.hi;
+    if (!(impulse[r] >= lo - kConverged && impulse[r] <= hi + kConverged)) return false;
+  }
+  for (int r = 0; r < solver.count; ++r) {
+    Row& row = solver.rows[r];
+    if (row.friction) row.hi = row.mu * std::max(impulse[r + 1], 0.0), row.lo = -row.hi;
+    const double accumulated = std::clamp(impulse[r], row.lo, row.hi);
+    Solver::apply(row, accumulated - row.impulse, v);
+    row.impulse = accumulated;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool active_set_step(Solver& solver, Velocity& v) {
@@ -120,21 +139,7 @@ bool active_set_step(Solver& solver, Velocity& v) {
   for (int c = 0; c < n; ++c) impulse[free_rows[c]] = free.impulse[c];
   for (int r = 0; r < count; ++r)
     if (follow[r] != 0.0) impulse[r - 1] = follow[r] * impulse[r];
-  // Within bounds (to the convergence tolerance), or not taken at all.
-  for (int r = 0; r < count; ++r) {
-    const Row& row = rows[r];
-    const double lo = row.friction ? -row.mu * impulse[r + 1] : row.lo;
-    const double hi = row.friction ? row.mu * impulse[r + 1] : row.hi;
-    if (!(impulse[r] >= lo - kConverged && impulse[r] <= hi + kConverged)) return false;
-  }
-  for (int r = 0; r < count; ++r) {
-    Row& row = solver.rows[r];
-    if (row.friction) row.hi = row.mu * std::max(impulse[r + 1], 0.0), row.lo = -row.hi;
-    const double accumulated = std::clamp(impulse[r], row.lo, row.hi);
-    Solver::apply(row, accumulated - row.impulse, v);
-    row.impulse = accumulated;
-  }
-  return true;
+  return take_within_bounds(solver, impulse, v);
 }
 
 }  // namespace serene::curling::soa

@@ -9,12 +9,34 @@
 
 namespace serene::curling::soa {
 
+namespace {
+
+// Each joint at or past its limit pushed back inside it by up to
+// kMaxAngularCorrection; true if no joint's error exceeded one angular slop
+// (Box2D's test).
+bool correct_limits(const ArmMass& m, double* q) {
+  bool limits_ok = true;
+  for (int k = 0; k < 2; ++k) {
+    double C = 0;
+    if (q[k] <= kLimits[k].lower) C = std::clamp(q[k] - kLimits[k].lower + kAngularSlop, -kMaxAngularCorrection, 0.0);
+    if (q[k] >= kLimits[k].upper) C = std::clamp(q[k] - kLimits[k].upper - kAngularSlop, 0.0, kMaxAngularCorrection);
+    limits_ok = limits_ok && std::abs(C) <= kAngularSlop;
+    if (C == 0.0) continue;
+    const double ikk = k == 0 ? m.i00 : m.i11;
+    const double lambda = -C / ikk;
+    q[0] += (k == 0 ? m.i00 : m.i01) * lambda;
+    q[1] += (k == 0 ? m.i01 : m.i11) * lambda;
+  }
+  return limits_ok;
+}
+
+}  // namespace
+
 void correct_positions(Table& t, unsigned manifolds, double* pose_cache) {
   for (int iteration = 0; iteration < kMaxPositionIterations; ++iteration) {
     const ArmPose pose = cached_arm_pose(t.q[0], t.q[1], pose_cache);
     const ArmMass m = arm_mass(pose.cos_q1);
     double deepest = 0.0;
-    bool limits_ok = true;
     auto push = [&](const Contact& c, const double* jq, double ball_weight) {
       deepest = std::min(deepest, c.s);
       const double C = std::clamp(kBaumgarte * (c.s + kSlop), -kMaxCorrection, 0.0);
@@ -54,17 +76,7 @@ void correct_positions(Table& t, unsigned manifolds, double* pose_cache) {
         push(c, jq, 0.0);
       }
     }
-    for (int k = 0; k < 2; ++k) {
-      double C = 0;
-      if (t.q[k] <= kLimits[k].lower) C = std::clamp(t.q[k] - kLimits[k].lower + kAngularSlop, -kMaxAngularCorrection, 0.0);
-      if (t.q[k] >= kLimits[k].upper) C = std::clamp(t.q[k] - kLimits[k].upper - kAngularSlop, 0.0, kMaxAngularCorrection);
-      limits_ok = limits_ok && std::abs(C) <= kAngularSlop;
-      if (C == 0.0) continue;
-      const double ikk = k == 0 ? m.i00 : m.i11;
-      const double lambda = -C / ikk;
-      t.q[0] += (k == 0 ? m.i00 : m.i01) * lambda;
-      t.q[1] += (k == 0 ? m.i01 : m.i11) * lambda;
-    }
+    const bool limits_ok = correct_limits(m, t.q);
     if (deepest >= -3 * kSlop && limits_ok) return;
   }
 }

@@ -110,6 +110,87 @@ double link_impact_time(const Sweep& sweep, int link, double s_from, double s_to
   return f;
 }
 
+// The sweep's earliest impact: its fraction of the sweep (> 1 if none) and
+// what the ball strikes.
+struct Impact {
+  double at = 2.0;
+  int hit = -1;  // 0..3 a wall, 4 + k link k
+};
+
+// `s_from`: the ball's separation from each link at the sweep's start.
+Impact first_impact(const Sweep& sweep, const double* s_from, double* pose_cache) {
+  Impact first;
+  for (int wall = 0; wall < 4; ++wall) {
+    const double from = ball_wall_contact(wall, sweep.b_from[0], sweep.b_from[1]).s;
+    const double to = ball_wall_contact(wall, sweep.b_to[0], sweep.b_to[1]).s;
+    if (from < kImpactSeparation + kImpactTolerance || to >= kImpactSeparation + kImpactTolerance) continue;
+    const double f = (from - kImpactSeparation) / (from - to);
+    if (f < first.at) first.at = f, first.hit = wall;
+  }
+  // The sweep ends where the step does, at the pose the next step starts from.
+  const ArmPose to = cached_arm_pose(sweep.q_to[0], sweep.q_to[1], pose_cache);
+  for (int link = 0; link < 2; ++link) {
+    Contact at_end;
+    const double s_to = ball_link_separation(to, link, sweep.b_to[0], sweep.b_to[1], at_end);
+    const double f = link_impact_time(sweep, link, s_from[link], s_to);
+    if (f < first.at) first.at = f, first.hit = 4 + link;
+  }
+  return first;
+}
+
+// The contacts of an impact on `hit` with the ball at (bx, by) and the arm
+// at `at` moving at joint speeds `dq`: the struck pair first, then the other
+// walls the ball touches; `body` becomes the struck link cut from its joints
+// (a wall leaves it immovable). Returns how many.
+int impact_contacts(int hit, double bx, double by, const ArmPose& at, const double* dq, ImpactContact* contacts,
+                    FreeBody& body) {
+  int count = 1;
+  if (hit < 4) {
+    contacts[0].c = ball_wall_contact(hit, bx, by);
+    contacts[0].mu = kBallWallFriction;
+  } else {
+    const int link = hit - 4;
+    contacts[0].c = ball_link_contact(at, link, bx, by);
+    contacts[0].mu = kBallLinkFriction;
+    contacts[0].with_body = true;
+    const double centre = link == 0 ? kLink0Centre : kLink1Centre;
+    body.cx = joint_x(at, link) + centre * at.ux[link];
+    body.cy = joint_y(at, link) + centre * at.uy[link];
+    body.inv_mass = 1.0 / kLinkMass[link];
+    body.inv_inertia = 1.0 / kLinkInertia[link];
+    // Velocity of the link's centre and its angular velocity, from the joint speeds.
+    double jx[2], jy[2];
+    point_jacobian(at, link, body.cx, body.cy, 1, 0, jx);
+    point_jacobian(at, link, body.cx, body.cy, 0, 1, jy);
+    body.vx = jx[0] * dq[0] + jx[1] * dq[1];
+    body.vy = jy[0] * dq[0] + jy[1] * dq[1];
+    body.w = dq[0] + (link == 1 ? dq[1] : 0.0);
+  }
+  for (int wall = 0; wall < 4; ++wall) {
+    if (wall == hit) continue;
+    const Contact touching = ball_wall_contact(wall, bx, by);
+    if (touching.s >= 0) continue;
+    contacts[count].c = touching;
+    contacts[count++].mu = kBallWallFriction;
+  }
+  return count;
+}
+
+// Box2D reads the knocked-back link's speed once, and its angle keeps the
+// rotation of the `rest` of the step; the motors take over next step.
+void knock_back(int link, double knocked, double rest, double* q, double* knock) {
+  double shift = knocked * rest * kStep;
+  if (link == 0) {
+    knock[0] += knocked;
+    knock[1] -= knocked;
+    q[0] = std::clamp(q[0] + shift, kLimits[0].lower, kLimits[0].upper);
+    q[1] = std::clamp(q[1] - shift, kLimits[1].lower, kLimits[1].upper);
+  } else {
+    knock[1] += knocked;
+    q[1] = std::clamp(q[1] + shift, kLimits[1].lower, kLimits[1].upper);
+  }
+}
+
 }  // namespace
 
 void solve_time_of_impact(Table& t, const Table& start, const double* start_separations, double* pose_cache,
@@ -119,15 +200,6 @@ void solve_time_of_impact(Table& t, const Table& start, const double* start_sepa
   Sweep sweep{{start.q[0], start.q[1]}, {t.q[0], t.q[1]}, {start.bx, start.by}, {t.bx, t.by}};
   double elapsed = 0.0;  // fraction of the step before the sweep begins
   for (int impact = 0; impact < kMaxImpactsPerStep; ++impact) {
-    double first = 2.0;
-    int hit = -1;  // 0..3 a wall, 4 + k link k
-    for (int wall = 0; wall < 4; ++wall) {
-      const double from = ball_wall_contact(wall, sweep.b_from[0], sweep.b_from[1]).s;
-      const double to = ball_wall_contact(wall, sweep.b_to[0], sweep.b_to[1]).s;
-      if (from < kImpactSeparation + kImpactTolerance || to >= kImpactSeparation + kImpactTolerance) continue;
-      const double f = (from - kImpactSeparation) / (from - to);
-      if (f < first) first = f, hit = wall;
-    }
     // The first sweep starts where the step did: its separations are known.
     double s_from[2] = {start_separations[0], start_separations[1]};
     if (impact > 0) {
@@ -135,69 +207,18 @@ void solve_time_of_impact(Table& t, const Table& start, const double* start_sepa
       for (int link = 0; link < 2; ++link)
         s_from[link] = ball_link_contact(from, link, sweep.b_from[0], sweep.b_from[1]).s;
     }
-    // The sweep ends where the step does, at the pose the next step starts from.
-    const ArmPose to = cached_arm_pose(sweep.q_to[0], sweep.q_to[1], pose_cache);
-    for (int link = 0; link < 2; ++link) {
-      Contact at_end;
-      const double s_to = ball_link_separation(to, link, sweep.b_to[0], sweep.b_to[1], at_end);
-      const double f = link_impact_time(sweep, link, s_from[link], s_to);
-      if (f < first) first = f, hit = 4 + link;
-    }
-    if (hit < 0) break;
+    const Impact first = first_impact(sweep, s_from, pose_cache);
+    if (first.hit < 0) break;
 
-    const double bx = sweep.ball_at(0, first), by = sweep.ball_at(1, first);
-    const double qa[2] = {sweep.q_at(0, first), sweep.q_at(1, first)};
-    const ArmPose at = arm_pose(qa[0], qa[1]);
+    const double bx = sweep.ball_at(0, first.at), by = sweep.ball_at(1, first.at);
+    const double qa[2] = {sweep.q_at(0, first.at), sweep.q_at(1, first.at)};
     ImpactContact contacts[5];
-    int count = 1;
     FreeBody body;
-    int link = -1;
-    if (hit < 4) {
-      contacts[0].c = ball_wall_contact(hit, bx, by);
-      contacts[0].mu = kBallWallFriction;
-    } else {
-      link = hit - 4;
-      contacts[0].c = ball_link_contact(at, link, bx, by);
-      contacts[0].mu = kBallLinkFriction;
-      contacts[0].with_body = true;
-      const double centre = link == 0 ? kLink0Centre : kLink1Centre;
-      body.cx = joint_x(at, link) + centre * at.ux[link];
-      body.cy = joint_y(at, link) + centre * at.uy[link];
-      body.inv_mass = 1.0 / kLinkMass[link];
-      body.inv_inertia = 1.0 / kLinkInertia[link];
-      // Velocity of the link's centre and its angular velocity, from the joint speeds.
-      double jx[2], jy[2];
-      point_jacobian(at, link, body.cx, body.cy, 1, 0, jx);
-      point_jacobian(at, link, body.cx, body.cy, 0, 1, jy);
-      body.vx = jx[0] * t.v.dq[0] + jx[1] * t.v.dq[1];
-      body.vy = jy[0] * t.v.dq[0] + jy[1] * t.v.dq[1];
-      body.w = t.v.dq[0] + (link == 1 ? t.v.dq[1] : 0.0);
-    }
-    for (int wall = 0; wall < 4; ++wall) {
-      if (wall == hit) continue;
-      const Contact touching = ball_wall_contact(wall, bx, by);
-      if (touching.s >= 0) continue;
-      contacts[count].c = touching;
-      contacts[count++].mu = kBallWallFriction;
-    }
+    const int count = impact_contacts(first.hit, bx, by, arm_pose(qa[0], qa[1]), t.v.dq, contacts, body);
     const Contact& c = contacts[0].c;
     const double knocked = resolve_impact(contacts, count, body, bx, by, t.v.vx, t.v.vy, t.v.spin);
-
-    const double rest = (1.0 - elapsed) * (1.0 - first);  // of the step, after the impact
-    if (link >= 0) {
-      // Box2D reads the knocked-back link's speed once, and its angle keeps
-      // the rotation of the rest of the step; the motors take over next step.
-      double shift = knocked * rest * h;
-      if (link == 0) {
-        knock[0] += knocked;
-        knock[1] -= knocked;
-        t.q[0] = std::clamp(t.q[0] + shift, kLimits[0].lower, kLimits[0].upper);
-        t.q[1] = std::clamp(t.q[1] - shift, kLimits[1].lower, kLimits[1].upper);
-      } else {
-        knock[1] += knocked;
-        t.q[1] = std::clamp(t.q[1] + shift, kLimits[1].lower, kLimits[1].upper);
-      }
-    }
+    const double rest = (1.0 - elapsed) * (1.0 - first.at);  // of the step, after the impact
+    if (first.hit >= 4) knock_back(first.hit - 4, knocked, rest, t.q, knock);
     // Box2D's time-of-impact position step leaves the pair about a slop deep.
     const double out = -kSlop - c.s;
     sweep.b_from[0] = bx + (out > 0 ? out * c.nx : 0.0);
@@ -208,7 +229,7 @@ void solve_time_of_impact(Table& t, const Table& start, const double* start_sepa
     sweep.q_from[1] = qa[1];
     sweep.q_to[0] = t.q[0];
     sweep.q_to[1] = t.q[1];
-    elapsed += (1.0 - elapsed) * first;
+    elapsed += (1.0 - elapsed) * first.at;
     t.bx = sweep.b_to[0];
     t.by = sweep.b_to[1];
   }
