@@ -8,9 +8,10 @@
 // by sequential impulses with the arm's 2x2 mass matrix, the first sweeps
 // followed by an exact solve on the active set they found. When the ball
 // touches no link, the arm and the ball are solved apart (Box2D's islands),
-// most steps in closed form. The ball is a free disc (x, y, spin). Box2D's semantics that decide where the ball ends are
-// kept (slop, skin, restitution threshold, friction and restitution mixing,
-// damping, Baumgarte), and its continuous collision too: a bullet that would
+// most steps in closed form. The ball is a free disc (x, y, spin). Box2D's
+// semantics that decide where the ball ends are kept (slop, skin,
+// restitution threshold, friction and restitution mixing, damping,
+// Baumgarte), and its continuous collision too: a bullet that would
 // sink deeper than 3 slops within a step is stopped at that depth and the
 // impact solved against the struck link as a free body, as Box2D's
 // time-of-impact sub-step does (its joints are not part of that sub-step).
