@@ -62,7 +62,8 @@ void BM_RedarmPhysicsStep(benchmark::State& state) {
       arms.reset();
       step = 0;
     }
-    arms.step(0, actions, ++step);
+    arms.step(0, actions);
+    ++step;
     benchmark::DoNotOptimize(arms.end_x(0));
   }
   state.SetItemsProcessed(state.iterations());

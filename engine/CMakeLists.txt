@@ -1,4 +1,5 @@
 add_library(serene_engine STATIC
+  episode_runner.cpp
   network.cpp
   parallel.cpp
   random.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/genome_matrix.hpp"
+#include "engine/reward_areas.hpp"
 
 namespace serene {
 
@@ -37,6 +38,15 @@ struct Evaluations {
     state_columns = columns;
     final_state.resize(n * columns);
   }
+  // Row i's descriptor and what its final point scored.
+  void record(std::size_t i, double bd_x, double bd_y, const RewardOutcome& outcome) {
+    bd[2 * i] = bd_x;
+    bd[2 * i + 1] = bd_y;
+    reward[i] = outcome.reward;
+    area[i] = outcome.area;
+  }
+  // Row i of final_state, state_columns values.
+  double* state(std::size_t i) { return &final_state[i * state_columns]; }
 };
 
 class BatchEvaluator {

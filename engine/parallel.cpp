@@ -30,4 +30,6 @@ void parallel_for_tiles(std::size_t count, std::size_t tile_size, int threads,
   if (failure) std::rethrow_exception(failure);
 }
 
+int tile_thread() { return omp_get_thread_num(); }
+
 }  // namespace serene

@@ -15,4 +15,7 @@ int available_cores();
 void parallel_for_tiles(std::size_t count, std::size_t tile_size, int threads,
                         const std::function<void(std::size_t, std::size_t)>& work);
 
+// Inside work(): the thread running it, 0 to threads - 1.
+int tile_thread();
+
 }  // namespace serene

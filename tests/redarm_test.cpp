@@ -79,7 +79,8 @@ TEST(RedarmGolden, TrajectoriesStepByStep) {
       ASSERT_TRUE(arms.running(id));
       arms.observe(id, observation);
       controller.forward(genomes.row(id), observation, actions, scratch.data());
-      arms.step(id, actions, step);
+      arms.step(id, actions);
+      EXPECT_EQ(arms.stop_step(id), arms.running(id) ? -1 : step);  // the arm counts its own steps
     }
     EXPECT_NEAR(arms.end_x(id), trajectory.number(row, "x"), kTolerance);
     EXPECT_NEAR(arms.end_y(id), trajectory.number(row, "y"), kTolerance);

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/episode_runner.hpp"
 #include "engine/evaluation.hpp"
-#include "engine/network.hpp"
 #include "tasks/antmaze/ant_model.hpp"
 #include "tasks/antmaze/ant_simulator.hpp"
 #include "tasks/antmaze/antmaze_spec.hpp"
@@ -24,9 +24,12 @@ struct AntmazeSettings {
   std::uint64_t seed = 1;   // the run seed, which fixes the reset noise
 };
 
+class AntBatch;
+
 class AntmazeEvaluator : public BatchEvaluator {
  public:
   AntmazeEvaluator(std::shared_ptr<const AntModel> model, const AntmazeSettings& settings);
+  ~AntmazeEvaluator() override;
 
   const ProblemInfo& problem() const override { return problem_; }
   // The torso's final world position.
@@ -34,14 +37,8 @@ class AntmazeEvaluator : public BatchEvaluator {
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override;
 
  private:
-  void run_episode(const GenomeMatrix& genomes, std::size_t i, AntSimulator& ant, Evaluations& out) const;
-
-  std::shared_ptr<const AntModel> model_;
-  AntmazeSettings settings_;
-  Controller controller_;
+  EpisodeRunner<AntBatch> runner_;  // its batches share the model and the reset noise
   ProblemInfo problem_;
-  std::optional<ResetNoise> noise_;
-  std::vector<AntSimulator> simulators_;  // one per thread
 };
 
 }  // namespace serene::antmaze

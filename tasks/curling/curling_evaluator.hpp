@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/episode_runner.hpp"
 #include "engine/evaluation.hpp"
-#include "engine/network.hpp"
 #include "tasks/curling/curling_spec.hpp"
 
 namespace serene::curling {
@@ -33,16 +33,16 @@ class CurlingEvaluator : public BatchEvaluator {
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override;
 
  private:
-  // The episode loop of both backends: a slice's tables stepped in lockstep.
+  // The scoring of both backends: where the ball came to rest.
   template <class Tables>
-  void run_slice(Tables& tables, const GenomeMatrix& genomes, std::size_t begin, Evaluations& out) const;
+  void run(EpisodeRunner<Tables>& runner, const GenomeMatrix& genomes, Evaluations& out);
 
-  CurlingSettings settings_;
-  Controller controller_;
+  Backend backend_;
+  // One runner per backend, only the chosen one used; each keeps its tables
+  // from batch to batch.
+  EpisodeRunner<SoaTable> soa_;
+  EpisodeRunner<Box2dSlice> box2d_;
   ProblemInfo problem_;
-  // One set of tables per slice of the batch, reused across batches.
-  std::vector<std::unique_ptr<Box2dSlice>> box2d_slices_;
-  std::vector<std::unique_ptr<SoaTable>> soa_slices_;
 };
 
 }  // namespace serene::curling

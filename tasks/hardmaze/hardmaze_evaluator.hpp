@@ -4,9 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/episode_runner.hpp"
 #include "engine/evaluation.hpp"
-#include "engine/network.hpp"
 #include "tasks/hardmaze/hardmaze_spec.hpp"
+#include "tasks/hardmaze/maze_batch.hpp"
 #include "tasks/hardmaze/maze_map.hpp"
 
 namespace serene::hardmaze {
@@ -26,11 +27,7 @@ class HardmazeEvaluator : public BatchEvaluator {
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override;
 
  private:
-  void run_slice(const GenomeMatrix& genomes, std::size_t begin, std::size_t end, Evaluations& out) const;
-
-  std::shared_ptr<const MazeMap> map_;
-  HardmazeSettings settings_;
-  Controller controller_;
+  EpisodeRunner<MazeBatch> runner_;  // its batches share the map
   ProblemInfo problem_;
 };
 

@@ -20,6 +20,8 @@ class MazeBatch {
   void observe(std::size_t i, double* observation) const;
   // One step of robot i with wheel displacements (clipped to +-4).
   void step(std::size_t i, const double* actions);
+  // Robots are never known to be at rest: every one runs the whole episode.
+  bool settled(std::size_t) const { return false; }
 
   Pose pose(std::size_t i) const { return {x_[i], y_[i], theta_[i]}; }
   float laser(std::size_t i, int k) const { return laser_[k][i]; }

@@ -10,7 +10,7 @@ ArmBatch::ArmBatch(std::size_t count)
       end_x_(count),
       end_y_(count),
       x_order_(count),
-      stop_step_(count),
+      steps_(count),
       stop_reason_(count) {
   reset();
 }
@@ -26,7 +26,7 @@ void ArmBatch::reset() {
   }
   std::fill(velocity_.begin(), velocity_.end(), 0.0);
   std::fill(x_order_.begin(), x_order_.end(), identity_order());
-  std::fill(stop_step_.begin(), stop_step_.end(), -1);
+  std::fill(steps_.begin(), steps_.end(), 0);
   std::fill(stop_reason_.begin(), stop_reason_.end(), StopReason::none);
 }
 
@@ -35,7 +35,8 @@ void ArmBatch::observe(std::size_t i, double* observation) const {
   for (int j = 0; j < kJoints; ++j) observation[j] = joint_observation(angle[j]);
 }
 
-void ArmBatch::step(std::size_t i, const double* actions, int step_number) {
+void ArmBatch::step(std::size_t i, const double* actions) {
+  ++steps_[i];
   constexpr double dt2 = kDt * kDt;
   double* angle = &angle_[i * kJoints];
   double* velocity = &velocity_[i * kJoints];
@@ -46,7 +47,6 @@ void ArmBatch::step(std::size_t i, const double* actions, int step_number) {
     forward_kinematics(next, posture);
     const StopReason reason = check_posture(posture, end_x_[i], end_y_[i], velocity[kJoints - 1], x_order_[i]);
     if (reason != StopReason::none) {
-      stop_step_[i] = step_number;
       stop_reason_[i] = reason;
       return;
     }

@@ -11,17 +11,20 @@ class ArmBatch {
  public:
   explicit ArmBatch(std::size_t count);
 
-  std::size_t size() const { return stop_step_.size(); }
+  std::size_t size() const { return steps_.size(); }
   // Every arm back at the start spiral, at rest, running.
   void reset();
   // Observation of arm i (kJoints values): 2q - 1 of each joint.
   void observe(std::size_t i, double* observation) const;
-  // Env step `step_number` (1-based) of arm i under joint accelerations
-  // `actions`: two sub-steps; the first illegal one stops the arm.
-  void step(std::size_t i, const double* actions, int step_number);
+  // The next env step of arm i under joint accelerations `actions`: two
+  // sub-steps; the first illegal one stops the arm.
+  void step(std::size_t i, const double* actions);
 
-  bool running(std::size_t i) const { return stop_step_[i] < 0; }
-  int stop_step(std::size_t i) const { return stop_step_[i]; }
+  bool running(std::size_t i) const { return stop_reason_[i] == StopReason::none; }
+  // A stopped arm moves no more: it leaves the lockstep.
+  bool settled(std::size_t i) const { return !running(i); }
+  // The env step (1-based) that stopped arm i, -1 while it runs.
+  int stop_step(std::size_t i) const { return running(i) ? -1 : steps_[i]; }
   StopReason stop_reason(std::size_t i) const { return stop_reason_[i]; }
   double end_x(std::size_t i) const { return end_x_[i]; }
   double end_y(std::size_t i) const { return end_y_[i]; }
@@ -32,7 +35,7 @@ class ArmBatch {
   std::vector<double> velocity_;  // N x kJoints
   std::vector<double> end_x_, end_y_;
   std::vector<PointOrder> x_order_;  // per arm, kept across sub-steps
-  std::vector<int> stop_step_;       // -1 while running
+  std::vector<int> steps_;           // env steps taken, a stopping one included
   std::vector<StopReason> stop_reason_;
 };
 

@@ -1,11 +1,9 @@
 #include "tasks/redarm/redarm_evaluator.hpp"
 
-#include <cmath>
+#include <iterator>
 #include <stdexcept>
 
-#include "engine/parallel.hpp"
 #include "engine/reward_areas.hpp"
-#include "tasks/redarm/arm_batch.hpp"
 
 namespace serene::redarm {
 
@@ -24,53 +22,19 @@ RewardMode parse_reward_mode(const std::string& name) {
 const char* reward_mode_name(RewardMode mode) { return mode == RewardMode::final ? "final" : "stop"; }
 
 RedarmEvaluator::RedarmEvaluator(const RedarmSettings& settings)
-    : settings_(settings), controller_(kNetwork) {
-  if (settings.episode_steps < 1) throw std::invalid_argument("episode steps must be positive");
-  problem_.genome_size = controller_.genome_size();
-  problem_.bd_lower = {kBdLower, kBdLower};
-  problem_.bd_upper = {kBdUpper, kBdUpper};
-  problem_.reward_areas = static_cast<int>(kRewardAreas.size());
-}
+    : reward_mode_(settings.reward_mode),
+      runner_(kNetwork, {"redarm", settings.episode_steps, settings.threads, kSliceSize},
+              [](std::size_t count) { return std::make_unique<ArmBatch>(count); }),
+      problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(kRewardAreas.size()))) {}
 
 void RedarmEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
-  if (genomes.genome_size() != problem_.genome_size)
-    throw std::invalid_argument("redarm genomes need " + std::to_string(problem_.genome_size) +
-                                " genes, got " + std::to_string(genomes.genome_size()));
-  out.resize(genomes.rows(), 1);
-  parallel_for_tiles(genomes.rows(), kSliceSize, settings_.threads,
-                     [&](std::size_t begin, std::size_t end) { run_slice(genomes, begin, end, out); });
-}
-
-void RedarmEvaluator::run_slice(const GenomeMatrix& genomes, std::size_t begin, std::size_t end,
-                                Evaluations& out) const {
-  ArmBatch arms(end - begin);
-  std::vector<double> scratch(controller_.scratch_size());
-  double observation[kJoints];
-  double actions[kJoints];
-  for (int step = 1; step <= settings_.episode_steps; ++step) {
-    bool any_running = false;
-    for (std::size_t k = 0; k < arms.size(); ++k) {
-      if (!arms.running(k)) continue;
-      any_running = true;
-      arms.observe(k, observation);
-      controller_.forward(genomes.row(begin + k), observation, actions, scratch.data());
-      arms.step(k, actions, step);
-    }
-    if (!any_running) break;
-  }
-  for (std::size_t k = 0; k < arms.size(); ++k) {
-    const std::size_t i = begin + k;
-    const double x = arms.end_x(k), y = arms.end_y(k);
-    if (!std::isfinite(x) || !std::isfinite(y))
-      throw std::runtime_error("redarm: non-finite end effector for genome " + std::to_string(i));
-    out.bd[2 * i] = x;
-    out.bd[2 * i + 1] = y;
-    const bool rewardable = settings_.reward_mode == RewardMode::final || !arms.running(k);
-    const RewardOutcome outcome = rewardable ? score_point(kRewardAreas, x, y) : RewardOutcome{0.0, -1};
-    out.reward[i] = outcome.reward;
-    out.area[i] = outcome.area;
-    out.final_state[i] = arms.stop_step(k);
-  }
+  runner_.run(genomes, final_state_columns().size(), out, [&](const ArmBatch& arms, std::size_t k, std::size_t row) {
+    const double end[] = {arms.end_x(k), arms.end_y(k)};
+    runner_.check_finite("end effector", row, end, std::size(end));
+    const bool rewardable = reward_mode_ == RewardMode::final || !arms.running(k);
+    out.record(row, end[0], end[1], rewardable ? score_point(kRewardAreas, end[0], end[1]) : RewardOutcome{0.0, -1});
+    out.state(row)[0] = arms.stop_step(k);
+  });
 }
 
 }  // namespace serene::redarm

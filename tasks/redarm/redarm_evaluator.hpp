@@ -3,8 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/episode_runner.hpp"
 #include "engine/evaluation.hpp"
-#include "engine/network.hpp"
+#include "tasks/redarm/arm_batch.hpp"
 #include "tasks/redarm/redarm_spec.hpp"
 
 namespace serene::redarm {
@@ -31,11 +32,8 @@ class RedarmEvaluator : public BatchEvaluator {
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override;
 
  private:
-  void run_slice(const GenomeMatrix& genomes, std::size_t begin, std::size_t end,
-                 Evaluations& out) const;
-
-  RedarmSettings settings_;
-  Controller controller_;
+  RewardMode reward_mode_;
+  EpisodeRunner<ArmBatch> runner_;
   ProblemInfo problem_;
 };
 
