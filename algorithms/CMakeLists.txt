@@ -16,7 +16,6 @@ add_library(serene_algorithms STATIC
   pareto.cpp
   policy_set.cpp
   random_search.cpp
-  registry.cpp
   run_metrics.cpp
   serene.cpp
   stagnation.cpp
@@ -26,3 +25,4 @@ target_link_libraries(serene_algorithms PUBLIC serene_engine Eigen3::Eigen PRIVA
 # otherwise split products over OpenMP threads, and its blocking (so the sums'
 # order) would depend on the thread count.
 target_compile_definitions(serene_algorithms PUBLIC EIGEN_DONT_PARALLELIZE)
+add_subdirectory(bindings)

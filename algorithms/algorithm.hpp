@@ -8,13 +8,12 @@
 #include <vector>
 
 #include "algorithms/evaluation_budget.hpp"
-#include "algorithms/map_elites_settings.hpp"
 #include "algorithms/policy_set.hpp"
-#include "algorithms/serene_settings.hpp"
 
 namespace serene {
 
-// Shared defaults of SPEC §4.
+// The settings of SPEC §4 that several algorithms share; each algorithm's
+// own settings go to its constructor.
 struct AlgorithmSettings {
   std::uint64_t seed = 0;
   int population = 100;          // M
@@ -22,9 +21,6 @@ struct AlgorithmSettings {
   double sigma = 0.05;           // mutation (the paper's appendix says 0.5)
   int archive_additions = 5;     // N_Q
   int novelty_k = 15;
-  SereneSettings serene = {};          // read by SERENE only
-  MapElitesSettings map_elites = {};   // read by ME and CMA-ME
-  CmaMeSettings cma_me = {};           // read by CMA-ME only
 };
 
 // The defaults with a given seed.

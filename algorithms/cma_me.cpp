@@ -7,10 +7,15 @@
 
 namespace serene {
 
-CmaMe::CmaMe(const AlgorithmSettings& settings, std::size_t genome_size)
-    : settings_(settings), genome_size_(genome_size), random_(settings.seed), batch_(genome_size), elites_(genome_size) {
-  const CmaMeSettings& cma_me = settings.cma_me;
-  if (settings.map_elites.initial < 1) throw std::invalid_argument("CMA-ME needs at least 1 initial genome");
+CmaMe::CmaMe(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, const CmaMeSettings& cma_me,
+             std::size_t genome_size)
+    : map_elites_(map_elites),
+      cma_me_(cma_me),
+      genome_size_(genome_size),
+      random_(settings.seed),
+      batch_(genome_size),
+      elites_(genome_size) {
+  if (map_elites.initial < 1) throw std::invalid_argument("CMA-ME needs at least 1 initial genome");
   if (cma_me.emitters < 1) throw std::invalid_argument("CMA-ME needs at least 1 emitter");
   emitters_.assign(cma_me.emitters, OptimizingEmitter(genome_size, cma_me.population, cma_me.sigma0));
 }
@@ -19,10 +24,10 @@ void CmaMe::run(EvaluationBudget& budget) {
   if (budget.problem().genome_size != genome_size_)
     throw std::invalid_argument("CMA-ME: the task's genome size differs from the algorithm's");
   grid_.emplace(budget.problem());
-  seed_grid(*grid_, settings_.map_elites.initial, random_, batch_, budget);
+  seed_grid(*grid_, map_elites_.initial, random_, batch_, budget);
   for (OptimizingEmitter& emitter : emitters_) emitter.start(grid_->random_elite(random_));
 
-  const std::size_t lambda = static_cast<std::size_t>(settings_.cma_me.population);
+  const std::size_t lambda = static_cast<std::size_t>(cma_me_.population);
   const std::size_t generation = emitters_.size() * lambda;
   while (!budget.exhausted()) {
     batch_.genomes.resize(generation, genome_size_);

@@ -11,6 +11,7 @@
 
 #include "algorithms/algorithm.hpp"
 #include "algorithms/grid_archive.hpp"
+#include "algorithms/map_elites_settings.hpp"
 #include "algorithms/optimizing_emitter.hpp"
 #include "engine/random.hpp"
 
@@ -18,7 +19,9 @@ namespace serene {
 
 class CmaMe : public Algorithm {
  public:
-  CmaMe(const AlgorithmSettings& settings, std::size_t genome_size);
+  // Of `map_elites`, only `initial` (the grid's seeding) applies.
+  CmaMe(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, const CmaMeSettings& cma_me,
+        std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;
   // "elite_archive": the grid's elites in cell order (empty before run).
@@ -33,7 +36,8 @@ class CmaMe : public Algorithm {
   long generations() const { return generations_; }
 
  private:
-  AlgorithmSettings settings_;
+  MapElitesSettings map_elites_;
+  CmaMeSettings cma_me_;
   std::size_t genome_size_;
   Random random_;
   std::optional<GridArchive> grid_;

@@ -16,9 +16,14 @@ void seed_grid(GridArchive& grid, int count, Random& random, PolicySet& batch, E
   grid.insert(batch);
 }
 
-MapElites::MapElites(const AlgorithmSettings& settings, std::size_t genome_size)
-    : settings_(settings), genome_size_(genome_size), random_(settings.seed), batch_(genome_size), elites_(genome_size) {
-  if (settings.map_elites.initial < 1 || settings.map_elites.batch < 1)
+MapElites::MapElites(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, std::size_t genome_size)
+    : settings_(settings),
+      map_elites_(map_elites),
+      genome_size_(genome_size),
+      random_(settings.seed),
+      batch_(genome_size),
+      elites_(genome_size) {
+  if (map_elites.initial < 1 || map_elites.batch < 1)
     throw std::invalid_argument("MAP-Elites needs at least 1 initial genome and batches of at least 1 child");
 }
 
@@ -26,9 +31,9 @@ void MapElites::run(EvaluationBudget& budget) {
   if (budget.problem().genome_size != genome_size_)
     throw std::invalid_argument("MAP-Elites: the task's genome size differs from the algorithm's");
   grid_.emplace(budget.problem());
-  seed_grid(*grid_, settings_.map_elites.initial, random_, batch_, budget);
+  seed_grid(*grid_, map_elites_.initial, random_, batch_, budget);
   while (!budget.exhausted()) {
-    const std::size_t count = std::min<long>(settings_.map_elites.batch, budget.remaining());
+    const std::size_t count = std::min<long>(map_elites_.batch, budget.remaining());
     batch_.genomes.resize(count, genome_size_);
     for (std::size_t c = 0; c < count; ++c)
       mutate_genome(random_, grid_->random_elite(random_), batch_.genomes.row(c), genome_size_, settings_.sigma);

@@ -6,13 +6,14 @@
 
 #include "algorithms/algorithm.hpp"
 #include "algorithms/grid_archive.hpp"
+#include "algorithms/map_elites_settings.hpp"
 #include "engine/random.hpp"
 
 namespace serene {
 
 class MapElites : public Algorithm {
  public:
-  MapElites(const AlgorithmSettings& settings, std::size_t genome_size);
+  MapElites(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;
   // "elite_archive": the grid's elites in cell order (empty before run).
@@ -24,6 +25,7 @@ class MapElites : public Algorithm {
 
  private:
   AlgorithmSettings settings_;
+  MapElitesSettings map_elites_;
   std::size_t genome_size_;
   Random random_;
   std::optional<GridArchive> grid_;

@@ -12,8 +12,8 @@ namespace serene {
 
 namespace {
 
-EmitterSettings emitter_settings(const AlgorithmSettings& settings, std::size_t genome_size) {
-  const SereneSettings& serene = settings.serene;
+EmitterSettings emitter_settings(const AlgorithmSettings& settings, const SereneSettings& serene,
+                                 std::size_t genome_size) {
   EmitterSettings result;
   result.population = serene.emitter_population;
   result.offspring_per_member = settings.offspring_per_parent;
@@ -29,12 +29,12 @@ EmitterSettings emitter_settings(const AlgorithmSettings& settings, std::size_t 
 
 std::vector<std::string> serene_phase_names() { return {"exploration", "bootstrap", "emitter"}; }
 
-Serene::Serene(const AlgorithmSettings& settings, std::size_t genome_size)
+Serene::Serene(const AlgorithmSettings& settings, const SereneSettings& serene, std::size_t genome_size)
     : settings_(settings),
-      emitter_settings_(emitter_settings(settings, genome_size)),
+      serene_(serene),
+      emitter_settings_(emitter_settings(settings, serene, genome_size)),
       ns_(settings, genome_size),
       reward_archive_(genome_size) {
-  const SereneSettings& serene = settings.serene;
   if (serene.chunk < 3) throw std::invalid_argument("SERENE needs a chunk of at least 3 evaluations");
   if (serene.emitter_population < 1) throw std::invalid_argument("SERENE needs an emitter population of at least 1");
   if (serene.bootstrap_generations < 2) throw std::invalid_argument("SERENE needs at least 2 bootstrap generations");
@@ -61,7 +61,7 @@ void Serene::explore(EvaluationBudget& budget) {
     initialized_ = true;
   }
   // Whole generations, as NS runs them: the last one may end past the chunk.
-  while (budget.used() - start < settings_.serene.chunk && !budget.exhausted()) {
+  while (budget.used() - start < serene_.chunk && !budget.exhausted()) {
     ns_.step(budget);
     collect_rewarded(ns_.offspring());
   }
@@ -84,7 +84,7 @@ void Serene::exploit(EvaluationBudget& budget) {
   const NoveltyIndex reference(reference_bds_.data(), reference_bds_.size() / 2, settings_.novelty_k);
   const std::size_t reward_offset = reference_bds_.size() / 2 - reward_archive_.size();
   for (Emitter& emitter : emitters_) emitter.begin_phase();
-  const long chunk = settings_.serene.chunk;
+  const long chunk = serene_.chunk;
   const long spent = bootstrap(budget, chunk / 3, reference, reward_offset);
   run_emitters(budget, chunk - spent, reference);
 }
@@ -133,7 +133,7 @@ long Serene::bootstrap(EvaluationBudget& budget, long share, const NoveltyIndex&
 long Serene::run_emitters(EvaluationBudget& budget, long share, const NoveltyIndex& reference) {
   budget.enter_phase(static_cast<std::size_t>(SerenePhase::emitter));
   const long start = budget.used();
-  const bool drop_nearest = settings_.serene.novelty_exclusion == NoveltyExclusion::nearest;
+  const bool drop_nearest = serene_.novelty_exclusion == NoveltyExclusion::nearest;
   const std::function<double(const double*)> novelty = [&](const double* bd) {
     return drop_nearest ? reference.of_point_dropping_nearest(bd) : reference.of_point(bd);
   };

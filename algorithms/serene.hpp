@@ -11,6 +11,7 @@
 #include "algorithms/emitter.hpp"
 #include "algorithms/novelty.hpp"
 #include "algorithms/novelty_search.hpp"
+#include "algorithms/serene_settings.hpp"
 
 namespace serene {
 
@@ -28,7 +29,7 @@ struct PhaseRecord {
 
 class Serene : public Algorithm {
  public:
-  Serene(const AlgorithmSettings& settings, std::size_t genome_size);
+  Serene(const AlgorithmSettings& settings, const SereneSettings& serene, std::size_t genome_size);
   // NS keeps a pointer to the reward archive.
   Serene(const Serene&) = delete;
   Serene& operator=(const Serene&) = delete;
@@ -59,6 +60,7 @@ class Serene : public Algorithm {
   void finish_emitter(std::size_t index);
 
   AlgorithmSettings settings_;
+  SereneSettings serene_;
   EmitterSettings emitter_settings_;
   NoveltySearch ns_;
   PolicySet reward_archive_;

@@ -12,7 +12,7 @@ add_library(serene_experiment STATIC
   run_files.cpp
   task_binary.cpp
 )
-target_link_libraries(serene_experiment PUBLIC serene_algorithms serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 # One run over several MPI ranks (SERENE_WITH_MPI); without MPI the world is
 # always this process alone.
 if(MPI_CXX_FOUND)

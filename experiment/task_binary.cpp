@@ -7,9 +7,7 @@
 #include <iostream>
 #include <optional>
 
-#include "algorithms/bd_grid.hpp"
-#include "algorithms/registry.hpp"
-#include "algorithms/stagnation.hpp"
+#include "algorithms/bindings/algorithm_binding.hpp"
 #include "experiment/atomic_file.hpp"
 #include "experiment/checkpoint_file.hpp"
 #include "experiment/genome_file.hpp"
@@ -31,7 +29,7 @@ struct UsageError : std::runtime_error {
 
 // Everything the shared flags resolve to.
 struct CommonFlags {
-  std::string algorithm = "serene";
+  std::string algorithm = default_algorithm_name();
   long budget = 500000;
   int threads = 1;  // per rank; the default is the rank's share of its node's cores
   int ranks = 1;    // not a flag: the ranks the run's batches are spread over
@@ -44,7 +42,7 @@ struct CommonFlags {
   long checkpoint_every = 0;  // 0: no checkpoints
   std::string resume;         // the run folder to continue
   AlgorithmSettings algo = settings_with_seed(1);
-  std::string novelty_exclusion = "identity";  // resolved into algo.serene
+  PluginSettings own;  // every algorithm's own settings, bound to its flags
 };
 
 // Writes metrics.csv at most every few seconds while a run goes on, so a
@@ -97,28 +95,7 @@ json config_json(const CommonFlags& flags, const TaskBinding& task, const BatchE
             {"reward_areas", problem.reward_areas}}},
           {"task_settings", task.describe()}};
   if (flags.checkpoint_every > 0) config["checkpoint_every"] = flags.checkpoint_every;
-  if (flags.algorithm == "serene") {
-    const SereneSettings& serene = flags.algo.serene;
-    config["algorithm_settings"]["serene"] = {
-        {"chunk", serene.chunk},
-        {"emitter_population", serene.emitter_population},
-        {"bootstrap_generations", serene.bootstrap_generations},
-        {"stagnation_window", serene.stagnation_window > 0
-                                  ? serene.stagnation_window
-                                  : stagnation_window(problem.genome_size, serene.emitter_population)},
-        {"novelty_exclusion", flags.novelty_exclusion}};
-  }
-  if (flags.algorithm == "me" || flags.algorithm == "cmame") {
-    const MapElitesSettings& map_elites = flags.algo.map_elites;
-    config["algorithm_settings"]["map_elites"] = {{"grid_cells_per_axis", kGridCells},
-                                                  {"initial", map_elites.initial}};
-    if (flags.algorithm == "me") config["algorithm_settings"]["map_elites"]["batch"] = map_elites.batch;
-  }
-  if (flags.algorithm == "cmame") {
-    const CmaMeSettings& cma_me = flags.algo.cma_me;
-    config["algorithm_settings"]["cma_me"] = {
-        {"emitters", cma_me.emitters}, {"population", cma_me.population}, {"sigma0", cma_me.sigma0}};
-  }
+  find_algorithm(flags.algorithm).describe(flags.own, problem, config["algorithm_settings"]);
   return config;
 }
 
@@ -135,20 +112,13 @@ void check_flags(const CommonFlags& flags) {
   if (!(flags.algo.sigma > 0) || !std::isfinite(flags.algo.sigma)) throw UsageError("--sigma must be a positive number");
   if (flags.algo.archive_additions < 0) throw UsageError("--archive-additions must not be negative");
   if (flags.algo.novelty_k < 1) throw UsageError("--novelty-k must be at least 1");
-  const SereneSettings& serene = flags.algo.serene;
-  if (serene.chunk < 3) throw UsageError("--chunk-size must be at least 3 (a third of it goes to the bootstrap)");
-  if (serene.emitter_population < 1) throw UsageError("--emitter-pop-size must be at least 1");
-  if (serene.bootstrap_generations < 2) throw UsageError("--bootstrap-generations must be at least 2");
-  if (serene.stagnation_window != 0 && serene.stagnation_window < 2 * kStagnationEnds)
-    throw UsageError("--stagnation-window must be 0 (the paper's formula) or at least " +
-                     std::to_string(2 * kStagnationEnds));
-  if (flags.algo.map_elites.initial < 1) throw UsageError("--me-initial must be at least 1");
-  if (flags.algo.map_elites.batch < 1) throw UsageError("--me-batch must be at least 1");
-  const CmaMeSettings& cma_me = flags.algo.cma_me;
-  if (cma_me.emitters < 1) throw UsageError("--cmame-emitters must be at least 1");
-  if (cma_me.population < 2) throw UsageError("--cmame-population must be at least 2");
-  if (!(cma_me.sigma0 > 0) || !std::isfinite(cma_me.sigma0))
-    throw UsageError("--cmame-sigma0 must be a positive number");
+  for (const AlgorithmBinding& binding : algorithm_bindings()) {
+    try {
+      binding.check(flags.own);
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(error.what());
+    }
+  }
 }
 
 int replay(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator& evaluator) {
@@ -203,7 +173,7 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
   const std::string program = "serene_" + task.name;
   std::unique_ptr<Algorithm> algorithm;
   try {
-    algorithm = make_algorithm(flags.algorithm, flags.algo, simulator.problem().genome_size);
+    algorithm = find_algorithm(flags.algorithm).make(flags.algo, flags.own, simulator.problem().genome_size);
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--algo: ") + error.what());
   }
@@ -421,34 +391,7 @@ int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& wo
   app.add_option("--archive-additions", flags.algo.archive_additions, "Policies added to the novelty archive per generation N_Q")
       ->capture_default_str();
   app.add_option("--novelty-k", flags.algo.novelty_k, "Nearest neighbours k of the novelty")->capture_default_str();
-  app.add_option("--chunk-size", flags.algo.serene.chunk, "SERENE: evaluations K of one exploration or exploitation phase")
-      ->capture_default_str();
-  app.add_option("--emitter-pop-size", flags.algo.serene.emitter_population, "SERENE: emitter population M_E")
-      ->capture_default_str();
-  app.add_option("--bootstrap-generations", flags.algo.serene.bootstrap_generations,
-                 "SERENE: generations lambda of an emitter's bootstrap, the initial population included")
-      ->capture_default_str();
-  app.add_option("--stagnation-window", flags.algo.serene.stagnation_window,
-                 "SERENE: generations B of an emitter's stagnation window; 0: 120 + 20 n / M_E (n: genome size)")
-      ->capture_default_str();
-  app.add_option("--novelty-exclusion", flags.novelty_exclusion,
-                 "SERENE: novelty of a point outside the reference set; identity: all its neighbours count (SPEC), "
-                 "nearest: the nearest one is dropped (the released code)")
-      ->check(CLI::IsMember({"identity", "nearest"}))
-      ->capture_default_str();
-  app.add_option("--me-initial", flags.algo.map_elites.initial,
-                 "ME and CMA-ME: random N(0, 1) genomes that seed the grid")
-      ->capture_default_str();
-  app.add_option("--me-batch", flags.algo.map_elites.batch,
-                 "ME: children per batch, each a --sigma mutation of a uniformly drawn elite")
-      ->capture_default_str();
-  app.add_option("--cmame-emitters", flags.algo.cma_me.emitters, "CMA-ME: optimizing emitters")
-      ->capture_default_str();
-  app.add_option("--cmame-population", flags.algo.cma_me.population,
-                 "CMA-ME: population lambda of each emitter's CMA-ES")
-      ->capture_default_str();
-  app.add_option("--cmame-sigma0", flags.algo.cma_me.sigma0, "CMA-ME: CMA-ES step size at each emitter (re)start")
-      ->capture_default_str();
+  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(app, flags.own);
   if (task.add_options) task.add_options(app);
 
   try {
@@ -465,8 +408,6 @@ int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& wo
     const std::vector<std::string> arguments(argv + 1, argv + argc);
     std::optional<Checkpoint> resumed;
     if (!flags.resume.empty()) resumed = prepare_resume(app, flags, task, arguments);
-    flags.algo.serene.novelty_exclusion =
-        flags.novelty_exclusion == "nearest" ? NoveltyExclusion::nearest : NoveltyExclusion::identity;
     check_flags(flags);
     std::unique_ptr<BatchEvaluator> evaluator;
     try {

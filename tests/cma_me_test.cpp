@@ -5,7 +5,7 @@
 
 #include "algorithms/cma_me.hpp"
 #include "algorithms/optimizing_emitter.hpp"
-#include "algorithms/registry.hpp"
+#include "algorithms/bindings/algorithm_binding.hpp"
 #include "support/recording_task.hpp"
 #include "support/toy_task.hpp"
 
@@ -51,7 +51,7 @@ TEST(CmaMe, EveryEmitterRestartsWhenItsBatchAddsNothing) {
   FunctionTask task(
       6, [](const double*) { return std::array<double, 2>{0.5, 0.5}; }, [](const double*) { return 0.0; });
   EvaluationBudget budget(task, 100 + 10 * 15 * 37);
-  CmaMe cma_me(settings_with_seed(1), 6);
+  CmaMe cma_me(settings_with_seed(1), MapElitesSettings{}, CmaMeSettings{}, 6);
   cma_me.run(budget);
   EXPECT_EQ(cma_me.generations(), 10);
   EXPECT_EQ(cma_me.restarts(), (std::map<std::string, long>{{"nothing_entered", 10 * 15}}));
@@ -62,14 +62,14 @@ TEST(CmaMe, AnEmitterAlsoRestartsOnItsCmaEsStop) {
   // One emitter, one cell, reward rising with gene 0: the best sample of each
   // generation improves the cell, so the emitter goes on, and from a tiny
   // sigma0 on this slope CMA-ES grows sigma until its tol_x_up stop.
-  AlgorithmSettings settings = settings_with_seed(2);
-  settings.cma_me.emitters = 1;
-  settings.cma_me.sigma0 = 1e-9;
+  CmaMeSettings cma_me_settings;
+  cma_me_settings.emitters = 1;
+  cma_me_settings.sigma0 = 1e-9;
   FunctionTask task(
       6, [](const double*) { return std::array<double, 2>{0.5, 0.5}; },
       [](const double* genome) { return 10 + genome[0]; });
   EvaluationBudget budget(task, 100 + 2000 * 37);
-  CmaMe cma_me(settings, 6);
+  CmaMe cma_me(settings_with_seed(2), MapElitesSettings{}, cma_me_settings, 6);
   cma_me.run(budget);
   ASSERT_TRUE(cma_me.restarts().count("tol_x_up")) << cma_me.restarts().size();
   EXPECT_FALSE(cma_me.restarts().count("nothing_entered"));
@@ -79,7 +79,7 @@ TEST(CmaMe, EvaluatesAllEmittersAsOneBatchAndSpendsExactlyTheBudget) {
   ToyTask toy;
   RecordingTask task(toy);
   EvaluationBudget budget(task, 100 + 3 * 555 + 17);
-  CmaMe cma_me(settings_with_seed(3), 4);
+  CmaMe cma_me(settings_with_seed(3), MapElitesSettings{}, CmaMeSettings{}, 4);
   cma_me.run(budget);
   EXPECT_EQ(budget.used(), 100 + 3 * 555 + 17);
   EXPECT_EQ(task.batch_sizes, (std::vector<std::size_t>{100, 555, 555, 555, 17}));
@@ -90,7 +90,7 @@ TEST(CmaMe, TheGridKeepsTheBestOfEveryCellAndEmittersRestartLessThanAlways) {
   ToyTask toy(4, {{0.6, 0.6, 0.4}});
   RecordingTask task(toy);
   EvaluationBudget budget(task, 100 + 20 * 555);
-  CmaMe cma_me(settings_with_seed(4), 4);
+  CmaMe cma_me(settings_with_seed(4), MapElitesSettings{}, CmaMeSettings{}, 4);
   cma_me.run(budget);
   const GridArchive& grid = cma_me.grid();
   const std::map<std::size_t, long> expected = serene::testing::expected_elites(task, grid.grid());
@@ -111,7 +111,7 @@ TEST(CmaMe, OneSeedFixesTheRun) {
   auto elites_of = [](std::uint64_t seed) {
     ToyTask task;
     EvaluationBudget budget(task, 3000);
-    CmaMe cma_me(settings_with_seed(seed), 4);
+    CmaMe cma_me(settings_with_seed(seed), MapElitesSettings{}, CmaMeSettings{}, 4);
     cma_me.run(budget);
     const PolicySet& elites = *cma_me.archives()[0].policies;
     return std::vector<double>(elites.genomes.data(), elites.genomes.data() + elites.size() * 4);
@@ -121,13 +121,16 @@ TEST(CmaMe, OneSeedFixesTheRun) {
 }
 
 TEST(CmaMe, IsRegisteredAndRefusesBadSettings) {
-  EXPECT_NE(make_algorithm("cmame", settings_with_seed(1), 4), nullptr);
-  AlgorithmSettings settings = settings_with_seed(1);
-  settings.cma_me.emitters = 0;
-  EXPECT_THROW(CmaMe(settings, 4), std::invalid_argument);
-  settings = settings_with_seed(1);
-  settings.cma_me.population = 1;
-  EXPECT_THROW(CmaMe(settings, 4), std::invalid_argument);
+  EXPECT_NE(find_algorithm("cmame").make(settings_with_seed(1), PluginSettings{}, 4), nullptr);
+  CmaMeSettings settings;
+  settings.emitters = 0;
+  EXPECT_THROW(CmaMe(settings_with_seed(1), MapElitesSettings{}, settings, 4), std::invalid_argument);
+  settings = CmaMeSettings{};
+  settings.population = 1;
+  EXPECT_THROW(CmaMe(settings_with_seed(1), MapElitesSettings{}, settings, 4), std::invalid_argument);
+  MapElitesSettings no_initial;
+  no_initial.initial = 0;
+  EXPECT_THROW(CmaMe(settings_with_seed(1), no_initial, CmaMeSettings{}, 4), std::invalid_argument);
 }
 
 }  // namespace

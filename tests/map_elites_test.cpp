@@ -6,7 +6,7 @@
 
 #include "algorithms/grid_archive.hpp"
 #include "algorithms/map_elites.hpp"
-#include "algorithms/registry.hpp"
+#include "algorithms/bindings/algorithm_binding.hpp"
 #include "support/recording_task.hpp"
 #include "support/toy_task.hpp"
 
@@ -95,7 +95,7 @@ TEST(MapElites, SpendsExactlyTheBudgetInBatches) {
     ToyTask toy;
     RecordingTask task(toy);
     EvaluationBudget budget(task, total);
-    MapElites me(settings_with_seed(1), 4);
+    MapElites me(settings_with_seed(1), MapElitesSettings{}, 4);
     me.run(budget);
     EXPECT_EQ(budget.used(), total);
     // 100 initial genomes, then batches of 100, the last one cut.
@@ -110,7 +110,7 @@ TEST(MapElites, EachCellHoldsTheLatestOfItsBestEvaluations) {
   ToyTask toy(4, {{0.6, 0.6, 0.4}});
   RecordingTask task(toy);
   EvaluationBudget budget(task, 5000);
-  MapElites me(settings_with_seed(2), 4);
+  MapElites me(settings_with_seed(2), MapElitesSettings{}, 4);
   me.run(budget);
   const GridArchive& grid = me.grid();
   const std::map<std::size_t, long> expected = serene::testing::expected_elites(task, grid.grid());
@@ -138,7 +138,7 @@ TEST(MapElites, ChildrenAreSigmaMutationsOfElites) {
   ToyTask toy(4, {{5, 5, 0.01}});
   RecordingTask task(toy);
   EvaluationBudget budget(task, 300);
-  MapElites me(settings, 4);
+  MapElites me(settings, MapElitesSettings{}, 4);
   me.run(budget);
   const GridArchive& grid = me.grid();
   std::set<std::size_t> seeded_cells;
@@ -164,7 +164,7 @@ TEST(MapElites, OneSeedFixesTheRun) {
   auto elites_of = [](std::uint64_t seed) {
     ToyTask task;
     EvaluationBudget budget(task, 3000);
-    MapElites me(settings_with_seed(seed), 4);
+    MapElites me(settings_with_seed(seed), MapElitesSettings{}, 4);
     me.run(budget);
     return me.archives()[0].policies->genomes.data()[0] + me.archives()[0].policies->outcomes.bd.back();
   };
@@ -173,10 +173,10 @@ TEST(MapElites, OneSeedFixesTheRun) {
 }
 
 TEST(MapElites, IsRegisteredAndRefusesBadSettings) {
-  EXPECT_NE(make_algorithm("me", settings_with_seed(1), 4), nullptr);
-  AlgorithmSettings settings = settings_with_seed(1);
-  settings.map_elites.batch = 0;
-  EXPECT_THROW(MapElites(settings, 4), std::invalid_argument);
+  EXPECT_NE(find_algorithm("me").make(settings_with_seed(1), PluginSettings{}, 4), nullptr);
+  MapElitesSettings settings;
+  settings.batch = 0;
+  EXPECT_THROW(MapElites(settings_with_seed(1), settings, 4), std::invalid_argument);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include "algorithms/novelty.hpp"
 #include "algorithms/novelty_search.hpp"
 #include "algorithms/random_search.hpp"
-#include "algorithms/registry.hpp"
+#include "algorithms/bindings/algorithm_binding.hpp"
 #include "support/toy_task.hpp"
 #include "tasks/redarm/redarm_evaluator.hpp"
 
@@ -117,7 +117,7 @@ TEST(NoveltySearch, ExploresTheArmBetterThanRandomSearch) {
       settings.threads = 2;
       redarm::RedarmEvaluator arm(settings);
       EvaluationBudget budget(arm, 5000);
-      make_algorithm(name, settings_with_seed(seed), arm.problem().genome_size)->run(budget);
+      find_algorithm(name).make(settings_with_seed(seed), PluginSettings{}, arm.problem().genome_size)->run(budget);
       budget.finish();
       sum += budget.rows().back().coverage;
     }
@@ -163,10 +163,10 @@ TEST(RandomSearch, FreshStandardNormalGenomesEveryGeneration) {
 }
 
 TEST(Registry, KnowsNsAndRndAndNamesTheChoicesOtherwise) {
-  EXPECT_NE(make_algorithm("ns", settings_with_seed(1), 4), nullptr);
-  EXPECT_NE(make_algorithm("rnd", settings_with_seed(1), 4), nullptr);
+  EXPECT_NE(find_algorithm("ns").make(settings_with_seed(1), PluginSettings{}, 4), nullptr);
+  EXPECT_NE(find_algorithm("rnd").make(settings_with_seed(1), PluginSettings{}, 4), nullptr);
   try {
-    make_algorithm("nope", settings_with_seed(1), 4);
+    find_algorithm("nope").make(settings_with_seed(1), PluginSettings{}, 4);
     FAIL();
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("ns, rnd"), std::string::npos);

@@ -7,7 +7,7 @@
 #include "algorithms/novelty_search.hpp"
 #include "algorithms/nsga2.hpp"
 #include "algorithms/pareto.hpp"
-#include "algorithms/registry.hpp"
+#include "algorithms/bindings/algorithm_binding.hpp"
 #include "support/toy_task.hpp"
 
 namespace serene {
@@ -156,7 +156,7 @@ TEST(Nsga2, SurvivorsAreTheNonDominatedSortOfParentsAndOffspring) {
 TEST(Nsga2, SpendsExactlyTheBudgetAndIsRegistered) {
   ToyTask task;
   EvaluationBudget budget(task, 1234);
-  auto nsga2 = make_algorithm("nsga2", settings_with_seed(1), 4);
+  auto nsga2 = find_algorithm("nsga2").make(settings_with_seed(1), PluginSettings{}, 4);
   nsga2->run(budget);
   EXPECT_EQ(budget.used(), 1234);
   ASSERT_EQ(nsga2->archives().size(), 1u);

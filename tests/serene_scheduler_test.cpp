@@ -36,7 +36,7 @@ TEST(SereneScheduler, WithoutRewardItIsNoveltySearchBitForBit) {
   ns.run(ns_budget);
   ns_budget.finish();
   EvaluationBudget serene_budget(unreachable, total);
-  Serene serene(settings_with_seed(7), 4);
+  Serene serene(settings_with_seed(7), SereneSettings{}, 4);
   serene.run(serene_budget);
   serene_budget.finish();
 
@@ -58,7 +58,7 @@ TEST(SereneScheduler, ExploitsOnlyAfterTheFirstRewardAndAccountsForEveryEvaluati
   ToyTask task = edge_reward_task();
   const long total = 20000, chunk = 1000;
   EvaluationBudget budget(task, total);
-  Serene serene(settings_with_seed(4), 4);
+  Serene serene(settings_with_seed(4), SereneSettings{}, 4);
   serene.run(budget);
   budget.finish();
   ASSERT_GT(serene.reward_archive().size(), 0u);
@@ -118,7 +118,7 @@ TEST(SereneScheduler, SpendsExactlyTheBudget) {
   for (long total : {150L, 1066L, 1400L, 4321L, 20000L}) {
     ToyTask task(4, {{0.95, 0.5, 0.03}});
     EvaluationBudget budget(task, total);
-    Serene serene(settings_with_seed(3), 4);
+    Serene serene(settings_with_seed(3), SereneSettings{}, 4);
     serene.run(budget);
     budget.finish();
     EXPECT_EQ(budget.used(), total);
@@ -132,7 +132,7 @@ TEST(SereneScheduler, SpendsExactlyTheBudget) {
 TEST(SereneScheduler, StagnatedEmittersHandTheirNoveltySampleToTheArchive) {
   ToyTask task = edge_reward_task();
   EvaluationBudget budget(task, 20000);
-  Serene serene(settings_with_seed(4), 4);
+  Serene serene(settings_with_seed(4), SereneSettings{}, 4);
   serene.run(budget);
   const std::size_t window = 120 + 20 * 4 / 6;
   long sampled = 0, terminated = 0;
@@ -156,9 +156,9 @@ TEST(SereneScheduler, OneSeedFixesTheRunAndTheExclusionRuleMatters) {
   auto run = [](std::uint64_t seed, NoveltyExclusion exclusion) {
     ToyTask task(4, {{0.95, 0.5, 0.03}});
     EvaluationBudget budget(task, 15000);
-    AlgorithmSettings settings = settings_with_seed(seed);
-    settings.serene.novelty_exclusion = exclusion;
-    Serene serene(settings, 4);
+    SereneSettings settings;
+    settings.novelty_exclusion = exclusion;
+    Serene serene(settings_with_seed(seed), settings, 4);
     serene.run(budget);
     std::vector<double> result = flat(serene.reward_archive());
     for (const EmitterRecord& e : serene.emitter_records()) result.push_back(e.novelty_candidates);
@@ -175,7 +175,7 @@ TEST(SereneScheduler, OneAndTwoThreadsGiveTheSameArmRun) {
     settings.threads = threads;
     redarm::RedarmEvaluator arm(settings);
     EvaluationBudget budget(arm, 3000);  // seed 1 meets its first reward at evaluation 1903
-    Serene serene(settings_with_seed(1), arm.problem().genome_size);
+    Serene serene(settings_with_seed(1), SereneSettings{}, arm.problem().genome_size);
     serene.run(budget);
     budget.finish();
     std::vector<double> everything = flat(serene.reward_archive());

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "algorithms/registry.hpp"
+#include "algorithms/bindings/algorithm_binding.hpp"
 #include "apps/campaign/campaign_folder.hpp"
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/campaign_runner.hpp"

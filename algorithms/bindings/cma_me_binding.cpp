@@ -1,0 +1,50 @@
+#include <cmath>
+
+#include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/cma_me.hpp"
+
+namespace serene {
+
+// Its own settings are CmaMeSettings; it seeds its grid as MAP-Elites does,
+// with MapElitesSettings::initial (--me-initial, registered by ME's binding).
+AlgorithmBinding cma_me_binding() {
+  AlgorithmBinding binding;
+  binding.name = "cmame";
+  binding.add_options = [](CLI::App& app, PluginSettings& own) {
+    CmaMeSettings& cma_me = own.get<CmaMeSettings>();
+    app.add_option("--cmame-emitters", cma_me.emitters, "CMA-ME: optimizing emitters")->capture_default_str();
+    app.add_option("--cmame-population", cma_me.population, "CMA-ME: population lambda of each emitter's CMA-ES")
+        ->capture_default_str();
+    app.add_option("--cmame-sigma0", cma_me.sigma0, "CMA-ME: CMA-ES step size at each emitter (re)start")
+        ->capture_default_str();
+  };
+  binding.check = [](const PluginSettings& own) {
+    const CmaMeSettings cma_me = own.value<CmaMeSettings>();
+    if (cma_me.emitters < 1) throw std::invalid_argument("--cmame-emitters must be at least 1");
+    if (cma_me.population < 2) throw std::invalid_argument("--cmame-population must be at least 2");
+    if (!(cma_me.sigma0 > 0) || !std::isfinite(cma_me.sigma0))
+      throw std::invalid_argument("--cmame-sigma0 must be a positive number");
+  };
+  binding.describe = [](const PluginSettings& own, const ProblemInfo&, nlohmann::json& algorithm_settings) {
+    const CmaMeSettings cma_me = own.value<CmaMeSettings>();
+    algorithm_settings["map_elites"] = {{"grid_cells_per_axis", kGridCells},
+                                        {"initial", own.value<MapElitesSettings>().initial}};
+    algorithm_settings["cma_me"] = {
+        {"emitters", cma_me.emitters}, {"population", cma_me.population}, {"sigma0", cma_me.sigma0}};
+  };
+  binding.read = [](const nlohmann::json& algorithm_settings, PluginSettings& own) {
+    algorithm_settings.at("map_elites").at("initial").get_to(own.get<MapElitesSettings>().initial);
+    const nlohmann::json& stored = algorithm_settings.at("cma_me");
+    CmaMeSettings& cma_me = own.get<CmaMeSettings>();
+    stored.at("emitters").get_to(cma_me.emitters);
+    stored.at("population").get_to(cma_me.population);
+    stored.at("sigma0").get_to(cma_me.sigma0);
+  };
+  binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
+    return std::unique_ptr<Algorithm>(
+        new CmaMe(shared, own.value<MapElitesSettings>(), own.value<CmaMeSettings>(), genome_size));
+  };
+  return binding;
+}
+
+}  // namespace serene

@@ -1,0 +1,74 @@
+#include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/serene.hpp"
+#include "algorithms/stagnation.hpp"
+
+namespace serene {
+
+namespace {
+
+const char* exclusion_name(NoveltyExclusion rule) { return rule == NoveltyExclusion::nearest ? "nearest" : "identity"; }
+NoveltyExclusion exclusion_named(const std::string& name) {
+  return name == "nearest" ? NoveltyExclusion::nearest : NoveltyExclusion::identity;
+}
+
+}  // namespace
+
+AlgorithmBinding serene_binding() {
+  AlgorithmBinding binding;
+  binding.name = "serene";
+  binding.add_options = [](CLI::App& app, PluginSettings& own) {
+    SereneSettings& serene = own.get<SereneSettings>();
+    app.add_option("--chunk-size", serene.chunk, "SERENE: evaluations K of one exploration or exploitation phase")
+        ->capture_default_str();
+    app.add_option("--emitter-pop-size", serene.emitter_population, "SERENE: emitter population M_E")
+        ->capture_default_str();
+    app.add_option("--bootstrap-generations", serene.bootstrap_generations,
+                   "SERENE: generations lambda of an emitter's bootstrap, the initial population included")
+        ->capture_default_str();
+    app.add_option("--stagnation-window", serene.stagnation_window,
+                   "SERENE: generations B of an emitter's stagnation window; 0: 120 + 20 n / M_E (n: genome size)")
+        ->capture_default_str();
+    app.add_option_function<std::string>(
+           "--novelty-exclusion", [&serene](const std::string& name) { serene.novelty_exclusion = exclusion_named(name); },
+           "SERENE: novelty of a point outside the reference set; identity: all its neighbours count (SPEC), "
+           "nearest: the nearest one is dropped (the released code)")
+        ->check(CLI::IsMember({"identity", "nearest"}))
+        ->default_str(exclusion_name(serene.novelty_exclusion));
+  };
+  binding.check = [](const PluginSettings& own) {
+    const SereneSettings serene = own.value<SereneSettings>();
+    if (serene.chunk < 3)
+      throw std::invalid_argument("--chunk-size must be at least 3 (a third of it goes to the bootstrap)");
+    if (serene.emitter_population < 1) throw std::invalid_argument("--emitter-pop-size must be at least 1");
+    if (serene.bootstrap_generations < 2) throw std::invalid_argument("--bootstrap-generations must be at least 2");
+    if (serene.stagnation_window != 0 && serene.stagnation_window < 2 * kStagnationEnds)
+      throw std::invalid_argument("--stagnation-window must be 0 (the paper's formula) or at least " +
+                                  std::to_string(2 * kStagnationEnds));
+  };
+  binding.describe = [](const PluginSettings& own, const ProblemInfo& problem, nlohmann::json& algorithm_settings) {
+    const SereneSettings serene = own.value<SereneSettings>();
+    algorithm_settings["serene"] = {
+        {"chunk", serene.chunk},
+        {"emitter_population", serene.emitter_population},
+        {"bootstrap_generations", serene.bootstrap_generations},
+        {"stagnation_window", serene.stagnation_window > 0
+                                  ? serene.stagnation_window
+                                  : stagnation_window(problem.genome_size, serene.emitter_population)},
+        {"novelty_exclusion", exclusion_name(serene.novelty_exclusion)}};
+  };
+  binding.read = [](const nlohmann::json& algorithm_settings, PluginSettings& own) {
+    const nlohmann::json& stored = algorithm_settings.at("serene");
+    SereneSettings& serene = own.get<SereneSettings>();
+    stored.at("chunk").get_to(serene.chunk);
+    stored.at("emitter_population").get_to(serene.emitter_population);
+    stored.at("bootstrap_generations").get_to(serene.bootstrap_generations);
+    stored.at("stagnation_window").get_to(serene.stagnation_window);  // resolved: the same window
+    serene.novelty_exclusion = exclusion_named(stored.at("novelty_exclusion").get<std::string>());
+  };
+  binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
+    return std::unique_ptr<Algorithm>(new Serene(shared, own.value<SereneSettings>(), genome_size));
+  };
+  return binding;
+}
+
+}  // namespace serene
