@@ -1,5 +1,4 @@
 add_library(serene_algorithms STATIC
-  bd_grid.cpp
   cma_es.cpp
   cma_me.cpp
   crowding.cpp
@@ -16,7 +15,6 @@ add_library(serene_algorithms STATIC
   pareto.cpp
   policy_set.cpp
   random_search.cpp
-  run_metrics.cpp
   serene.cpp
   stagnation.cpp
 )

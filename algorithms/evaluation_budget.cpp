@@ -7,10 +7,8 @@
 
 namespace serene {
 
-EvaluationBudget::EvaluationBudget(BatchEvaluator& evaluator, long budget, long row_every)
-    : evaluator_(evaluator), budget_(budget), row_every_(row_every), metrics_(evaluator.problem()) {
+EvaluationBudget::EvaluationBudget(BatchEvaluator& evaluator, long budget) : evaluator_(evaluator), budget_(budget) {
   if (budget <= 0) throw std::invalid_argument("budget must be positive");
-  if (row_every <= 0) throw std::invalid_argument("metrics row interval must be positive");
 }
 
 void EvaluationBudget::evaluate(PolicySet& policies) {
@@ -34,34 +32,21 @@ void EvaluationBudget::evaluate(PolicySet& policies) {
   policies.evaluation.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     policies.evaluation[i] = used_;
-    metrics_.observe(policies.outcomes, i);
-    if (!phase_evaluations_.empty()) ++phase_evaluations_[phase_];
-    if (++used_ % row_every_ == 0) rows_.push_back(row());
+    for (BudgetObserver* observer : observers_) observer->evaluated(policies.outcomes, i, used_);
+    ++used_;
   }
-  if (on_progress) on_progress(used_, budget_);
+  for (BudgetObserver* observer : observers_) observer->batch_evaluated(used_, budget_);
 }
 
-void EvaluationBudget::set_phases(std::vector<std::string> names) {
+void EvaluationBudget::set_phases(const std::vector<std::string>& names) {
   if (used_ > 0) throw std::logic_error("phases must be declared before the first evaluation");
-  phase_names_ = std::move(names);
-  phase_evaluations_.assign(phase_names_.size(), 0);
-  phase_ = 0;
+  phases_ = names.size();
+  for (BudgetObserver* observer : observers_) observer->phases_declared(names);
 }
 
 void EvaluationBudget::enter_phase(std::size_t phase) {
-  if (phase >= phase_names_.size())
-    throw std::logic_error("phase " + std::to_string(phase) + " was not declared");
-  phase_ = phase;
-}
-
-void EvaluationBudget::finish() {
-  if (rows_.empty() || rows_.back().evaluations != used_) rows_.push_back(row());
-}
-
-MetricsRow EvaluationBudget::row() const {
-  MetricsRow result = metrics_.row();
-  result.evals_phase = phase_evaluations_;
-  return result;
+  if (phase >= phases_) throw std::logic_error("phase " + std::to_string(phase) + " was not declared");
+  for (BudgetObserver* observer : observers_) observer->phase_entered(phase);
 }
 
 }  // namespace serene

@@ -1,22 +1,32 @@
 #pragma once
 // The only way an algorithm evaluates policies: it counts every evaluation
-// against the budget, refuses non-finite genomes, feeds the run's metrics and
-// records a metrics row at every multiple of `row_every` evaluations (rows of
-// different runs line up, whatever their batch sizes). An algorithm with
-// phases (SERENE) names them, and every row then also counts the evaluations
-// spent in each phase.
-#include <functional>
+// against the budget, refuses non-finite genomes and outcomes, and tells its
+// observers of every evaluation and every batch (the harness's metrics log
+// and progress line observe it). An algorithm with phases (SERENE) names them
+// and says when it enters one; observers count by phase if they need to.
 #include <string>
 #include <vector>
 
 #include "algorithms/policy_set.hpp"
-#include "algorithms/run_metrics.hpp"
 
 namespace serene {
 
+class BudgetObserver {
+ public:
+  virtual ~BudgetObserver() = default;
+  // The algorithm's phases, declared before its first evaluation; until it
+  // enters another, its evaluations count towards phase 0.
+  virtual void phases_declared(const std::vector<std::string>& /*names*/) {}
+  virtual void phase_entered(std::size_t /*phase*/) {}
+  // Policy i of the batch was the run's evaluation number `evaluation` (from 0).
+  virtual void evaluated(const Evaluations& /*batch*/, std::size_t /*i*/, long /*evaluation*/) {}
+  // After every batch, with the evaluations used so far and the budget.
+  virtual void batch_evaluated(long /*used*/, long /*budget*/) {}
+};
+
 class EvaluationBudget {
  public:
-  EvaluationBudget(BatchEvaluator& evaluator, long budget, long row_every = 1000);
+  EvaluationBudget(BatchEvaluator& evaluator, long budget);
 
   const ProblemInfo& problem() const { return evaluator_.problem(); }
   long budget() const { return budget_; }
@@ -28,33 +38,20 @@ class EvaluationBudget {
   // fills its outcomes and evaluation indices.
   void evaluate(PolicySet& policies);
 
-  // Declares the phases; evaluations count towards phase 0 until enter_phase.
-  void set_phases(std::vector<std::string> names);
+  void set_phases(const std::vector<std::string>& names);
   void enter_phase(std::size_t phase);
-  const std::vector<std::string>& phase_names() const { return phase_names_; }
 
-  // Appends the final row if the last evaluation did not already get one.
-  void finish();
-  const std::vector<MetricsRow>& rows() const { return rows_; }
-  const RunMetrics& metrics() const { return metrics_; }
+  // Observers are told in the order they were added; each must outlive the run.
+  void add_observer(BudgetObserver& observer) { observers_.push_back(&observer); }
   double evaluation_seconds() const { return evaluation_seconds_; }
-
-  // Called after every batch with (used, budget).
-  std::function<void(long, long)> on_progress;
 
  private:
   BatchEvaluator& evaluator_;
   long budget_;
-  long row_every_;
   long used_ = 0;
   double evaluation_seconds_ = 0.0;
-  RunMetrics metrics_;
-  std::vector<MetricsRow> rows_;
-  std::vector<std::string> phase_names_;
-  std::vector<long> phase_evaluations_;
-  std::size_t phase_ = 0;
-
-  MetricsRow row() const;
+  std::size_t phases_ = 0;
+  std::vector<BudgetObserver*> observers_;
 };
 
 }  // namespace serene

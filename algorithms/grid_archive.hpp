@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "algorithms/bd_grid.hpp"
+#include "engine/bd_grid.hpp"
 #include "algorithms/policy_set.hpp"
 #include "engine/random.hpp"
 

@@ -1,4 +1,5 @@
 add_library(serene_engine STATIC
+  bd_grid.cpp
   network.cpp
   parallel.cpp
   random.cpp

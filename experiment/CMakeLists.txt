@@ -7,9 +7,11 @@ add_library(serene_experiment STATIC
   evaluation_journal.cpp
   genome_file.cpp
   journal_evaluator.cpp
+  metrics_log.cpp
   output_dir.cpp
   progress.cpp
   run_files.cpp
+  run_metrics.cpp
   task_binary.cpp
 )
 target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -6,7 +6,7 @@
 
 #include "algorithms/algorithm.hpp"
 #include "algorithms/policy_set.hpp"
-#include "algorithms/run_metrics.hpp"
+#include "experiment/run_metrics.hpp"
 
 namespace serene {
 

@@ -12,6 +12,7 @@
 #include "experiment/checkpoint_file.hpp"
 #include "experiment/genome_file.hpp"
 #include "experiment/journal_evaluator.hpp"
+#include "experiment/metrics_log.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/progress.hpp"
 #include "experiment/run_files.hpp"
@@ -50,13 +51,13 @@ struct CommonFlags {
 class MetricsWriter {
  public:
   MetricsWriter(std::string path, int areas) : path_(std::move(path)), areas_(areas) {}
-  void maybe_write(const EvaluationBudget& budget) {
+  void maybe_write(const MetricsLog& log) {
     const auto now = std::chrono::steady_clock::now();
     if (now - last_ < std::chrono::seconds(5)) return;
-    write(budget);
+    write(log);
   }
-  void write(const EvaluationBudget& budget) {
-    write_file_atomically(path_, metrics_csv(budget.rows(), areas_, budget.phase_names()));
+  void write(const MetricsLog& log) {
+    write_file_atomically(path_, metrics_csv(log.rows(), areas_, log.phase_names()));
     last_ = std::chrono::steady_clock::now();
   }
 
@@ -64,6 +65,16 @@ class MetricsWriter {
   std::string path_;
   int areas_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// Calls back after every batch of the budget.
+class BatchCallback : public BudgetObserver {
+ public:
+  explicit BatchCallback(std::function<void(long, long)> call) : call_(std::move(call)) {}
+  void batch_evaluated(long used, long budget) override { call_(used, budget); }
+
+ private:
+  std::function<void(long, long)> call_;
 };
 
 json row_json(const MetricsRow& row) {
@@ -214,47 +225,51 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
   };
 
   const int areas = simulator.problem().reward_areas;
-  EvaluationBudget budget(checkpointing ? journaled : simulator, flags.budget, flags.metrics_every);
+  EvaluationBudget budget(checkpointing ? journaled : simulator, flags.budget);
+  MetricsLog metrics(simulator.problem(), flags.metrics_every);
   MetricsWriter metrics_writer((dir / "metrics.csv").string(), areas);
   ProgressLine progress(program + " " + flags.algorithm, !flags.quiet);
   const auto start = std::chrono::steady_clock::now();
   double replay_seconds = -1.0;
-  budget.on_progress = [&](long used, long total) {
+  BatchCallback after_batch([&](long used, long total) {
     progress.update(used, total);
     if (journaled.replaying()) return;  // what the journal replays is on disk already
     if (replay_seconds < 0)
       replay_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (save_checkpoint_if_due(used))
-      metrics_writer.write(budget);
+      metrics_writer.write(metrics);
     else
-      metrics_writer.maybe_write(budget);
-  };
+      metrics_writer.maybe_write(metrics);
+  });
+  budget.add_observer(metrics);
+  budget.add_observer(after_batch);
   try {
     algorithm->run(budget);
     if (journaled.replaying()) throw JournalMismatch("checkpoint does not match this run/build: the run ended early");
   } catch (const JournalMismatch& error) {
     throw UsageError("--resume " + flags.out + ": " + error.what());
   }
-  budget.finish();
+  metrics.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish();
 
-  metrics_writer.write(budget);
+  metrics_writer.write(metrics);
   json archives = json::object();
   for (const NamedArchive& archive : algorithm->archives()) {
     write_file_atomically((dir / (archive.name + ".csv")).string(), policies_csv(*archive.policies));
-    const std::vector<long> counts = cell_counts(budget.metrics().grid(), *archive.policies);
+    const std::vector<long> counts = cell_counts(metrics.metrics().grid(), *archive.policies);
     archives[archive.name] = {{"size", archive.policies->size()},
                               {"coverage", coverage(counts)},
                               {"uniformity", uniformity(counts)}};
   }
   for (const NamedTable& table : algorithm->tables())
     write_file_atomically((dir / (table.name + ".csv")).string(), table_csv(table));
-  const MetricsRow final_row = budget.rows().back();
+  const MetricsRow final_row = metrics.rows().back();
   json summary = row_json(final_row);
-  if (!budget.phase_names().empty()) {
+  if (!metrics.phase_names().empty()) {
     json phases = json::object();
-    for (std::size_t p = 0; p < budget.phase_names().size(); ++p) phases[budget.phase_names()[p]] = final_row.evals_phase[p];
+    for (std::size_t p = 0; p < metrics.phase_names().size(); ++p)
+      phases[metrics.phase_names()[p]] = final_row.evals_phase[p];
     summary["evals_per_phase"] = phases;
   }
   const std::vector<NamedValue> details = algorithm->summary();

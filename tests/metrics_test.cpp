@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "algorithms/run_metrics.hpp"
+#include "experiment/run_metrics.hpp"
 
 namespace serene {
 namespace {

@@ -6,26 +6,30 @@
 #include "algorithms/novelty_search.hpp"
 #include "algorithms/random_search.hpp"
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "support/metered_budget.hpp"
 #include "support/toy_task.hpp"
 #include "tasks/redarm/redarm_evaluator.hpp"
 
 namespace serene {
 namespace {
 
+using serene::testing::MeteredBudget;
+
 using serene::testing::ToyTask;
 
 TEST(EvaluationBudget, CountsEvaluationsAndRefusesOverruns) {
   ToyTask task;
-  EvaluationBudget budget(task, 250, 100);
+  MeteredBudget metered_budget(task, 250, 100);
+  EvaluationBudget& budget = metered_budget.budget;
   PolicySet batch(4);
   batch.genomes.resize(200, 4);
   budget.evaluate(batch);
   EXPECT_EQ(budget.used(), 200);
   EXPECT_EQ(batch.evaluation.front(), 0);
   EXPECT_EQ(batch.evaluation.back(), 199);
-  ASSERT_EQ(budget.rows().size(), 2u);  // rows fall at 100 and 200, inside the batch
-  EXPECT_EQ(budget.rows()[0].evaluations, 100);
-  EXPECT_EQ(budget.rows()[1].evaluations, 200);
+  ASSERT_EQ(metered_budget.log.rows().size(), 2u);  // rows fall at 100 and 200, inside the batch
+  EXPECT_EQ(metered_budget.log.rows()[0].evaluations, 100);
+  EXPECT_EQ(metered_budget.log.rows()[1].evaluations, 200);
   batch.genomes.resize(51, 4);
   EXPECT_THROW(budget.evaluate(batch), std::logic_error);
   batch.genomes.resize(1, 4);
@@ -37,18 +41,20 @@ TEST(EvaluationBudget, CountsEvaluationsAndRefusesOverruns) {
 TEST(NoveltySearch, SpendsExactlyTheBudget) {
   for (long total : {50L, 100L, 101L, 1234L}) {
     ToyTask task;
-    EvaluationBudget budget(task, total, 1000);
+    MeteredBudget metered_budget(task, total, 1000);
+    EvaluationBudget& budget = metered_budget.budget;
     NoveltySearch ns(settings_with_seed(1), 4);
     ns.run(budget);
-    budget.finish();
+    metered_budget.log.finish();
     EXPECT_EQ(budget.used(), total);
-    EXPECT_EQ(budget.rows().back().evaluations, total);
+    EXPECT_EQ(metered_budget.log.rows().back().evaluations, total);
   }
 }
 
 TEST(NoveltySearch, ArchiveGetsNqOffspringPerGeneration) {
   ToyTask task;
-  EvaluationBudget budget(task, 100 + 7 * 200, 1000);
+  MeteredBudget metered_budget(task, 100 + 7 * 200, 1000);
+  EvaluationBudget& budget = metered_budget.budget;
   NoveltySearch ns(settings_with_seed(2), 4);
   ns.run(budget);
   EXPECT_EQ(ns.archive().size(), 7u * 5);
@@ -59,7 +65,8 @@ TEST(NoveltySearch, ArchiveGetsNqOffspringPerGeneration) {
 
 TEST(NoveltySearch, SurvivorsAreTheMostNovelOfParentsAndOffspring) {
   ToyTask task;
-  EvaluationBudget budget(task, 100000, 1000);
+  MeteredBudget metered_budget(task, 100000, 1000);
+  EvaluationBudget& budget = metered_budget.budget;
   NoveltySearch ns(settings_with_seed(3), 4);
   ns.initialize(budget);
   for (int generation = 0; generation < 5; ++generation) {
@@ -98,7 +105,8 @@ TEST(NoveltySearch, SurvivorsAreTheMostNovelOfParentsAndOffspring) {
 TEST(NoveltySearch, OneSeedFixesTheRun) {
   auto archive_of = [](std::uint64_t seed) {
     ToyTask task;
-    EvaluationBudget budget(task, 3000);
+    MeteredBudget metered_budget(task, 3000);
+    EvaluationBudget& budget = metered_budget.budget;
     NoveltySearch ns(settings_with_seed(seed), 4);
     ns.run(budget);
     return ns.archive().outcomes.bd;
@@ -116,10 +124,11 @@ TEST(NoveltySearch, ExploresTheArmBetterThanRandomSearch) {
       redarm::RedarmSettings settings;
       settings.threads = 2;
       redarm::RedarmEvaluator arm(settings);
-      EvaluationBudget budget(arm, 5000);
+      MeteredBudget metered_budget(arm, 5000);
+      EvaluationBudget& budget = metered_budget.budget;
       find_algorithm(name).make(settings_with_seed(seed), PluginSettings{}, arm.problem().genome_size)->run(budget);
-      budget.finish();
-      sum += budget.rows().back().coverage;
+      metered_budget.log.finish();
+      sum += metered_budget.log.rows().back().coverage;
     }
     return sum / 3;
   };
@@ -131,14 +140,15 @@ TEST(NoveltySearch, OneAndTwoThreadsGiveTheSameArmRun) {
     redarm::RedarmSettings settings;
     settings.threads = threads;
     redarm::RedarmEvaluator arm(settings);
-    EvaluationBudget budget(arm, 1500);
+    MeteredBudget metered_budget(arm, 1500);
+    EvaluationBudget& budget = metered_budget.budget;
     NoveltySearch ns(settings_with_seed(5), arm.problem().genome_size);
     ns.run(budget);
-    budget.finish();
+    metered_budget.log.finish();
     std::vector<double> everything(ns.archive().genomes.data(),
                                    ns.archive().genomes.data() + ns.archive().genomes.rows() * 228);
     everything.insert(everything.end(), ns.population().outcomes.bd.begin(), ns.population().outcomes.bd.end());
-    for (const MetricsRow& row : budget.rows()) everything.push_back(row.coverage);
+    for (const MetricsRow& row : metered_budget.log.rows()) everything.push_back(row.coverage);
     return everything;
   };
   EXPECT_EQ(run(1), run(2));
@@ -146,7 +156,8 @@ TEST(NoveltySearch, OneAndTwoThreadsGiveTheSameArmRun) {
 
 TEST(RandomSearch, FreshStandardNormalGenomesEveryGeneration) {
   ToyTask task(50);
-  EvaluationBudget budget(task, 1000);
+  MeteredBudget metered_budget(task, 1000);
+  EvaluationBudget& budget = metered_budget.budget;
   RandomSearch rnd(settings_with_seed(6), 50);
   rnd.run(budget);
   EXPECT_EQ(budget.used(), 1000);

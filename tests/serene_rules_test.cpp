@@ -10,10 +10,13 @@
 #include "algorithms/novelty.hpp"
 #include "algorithms/pareto.hpp"
 #include "algorithms/stagnation.hpp"
+#include "support/metered_budget.hpp"
 #include "support/toy_task.hpp"
 
 namespace serene {
 namespace {
+
+using serene::testing::MeteredBudget;
 
 using Front = std::vector<std::size_t>;
 
@@ -162,7 +165,8 @@ TEST(NoveltyOfOutsidePoints, DroppingTheNearestIsTheReleasedCodesRule) {
 
 TEST(EvaluationBudget, CountsEvaluationsPerPhase) {
   testing::ToyTask task;
-  EvaluationBudget budget(task, 500, 100);
+  MeteredBudget metered_budget(task, 500, 100);
+  EvaluationBudget& budget = metered_budget.budget;
   budget.set_phases({"a", "b"});
   PolicySet batch(4);
   batch.genomes.resize(150, 4);
@@ -170,9 +174,9 @@ TEST(EvaluationBudget, CountsEvaluationsPerPhase) {
   budget.enter_phase(1);
   batch.genomes.resize(70, 4);
   budget.evaluate(batch);
-  budget.finish();
-  EXPECT_EQ(budget.rows()[0].evals_phase, (std::vector<long>{100, 0}));  // a row inside the first batch
-  EXPECT_EQ(budget.rows().back().evals_phase, (std::vector<long>{150, 70}));
+  metered_budget.log.finish();
+  EXPECT_EQ(metered_budget.log.rows()[0].evals_phase, (std::vector<long>{100, 0}));  // a row inside the first batch
+  EXPECT_EQ(metered_budget.log.rows().back().evals_phase, (std::vector<long>{150, 70}));
   EXPECT_THROW(budget.enter_phase(2), std::logic_error);
   EXPECT_THROW(budget.set_phases({"late"}), std::logic_error);
 }

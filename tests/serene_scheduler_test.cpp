@@ -7,11 +7,14 @@
 
 #include "algorithms/novelty_search.hpp"
 #include "algorithms/serene.hpp"
+#include "support/metered_budget.hpp"
 #include "support/toy_task.hpp"
 #include "tasks/redarm/redarm_evaluator.hpp"
 
 namespace serene {
 namespace {
+
+using serene::testing::MeteredBudget;
 
 using serene::testing::ToyTask;
 
@@ -31,36 +34,39 @@ std::vector<double> flat(const PolicySet& policies) {
 TEST(SereneScheduler, WithoutRewardItIsNoveltySearchBitForBit) {
   ToyTask unreachable(4, {{2.0, 2.0, 0.05}});  // outside the BD square
   const long total = 12345;
-  EvaluationBudget ns_budget(unreachable, total);
+  MeteredBudget metered_ns_budget(unreachable, total);
+  EvaluationBudget& ns_budget = metered_ns_budget.budget;
   NoveltySearch ns(settings_with_seed(7), 4);
   ns.run(ns_budget);
-  ns_budget.finish();
-  EvaluationBudget serene_budget(unreachable, total);
+  metered_ns_budget.log.finish();
+  MeteredBudget metered_serene_budget(unreachable, total);
+  EvaluationBudget& serene_budget = metered_serene_budget.budget;
   Serene serene(settings_with_seed(7), SereneSettings{}, 4);
   serene.run(serene_budget);
-  serene_budget.finish();
+  metered_serene_budget.log.finish();
 
   EXPECT_EQ(flat(serene.novelty_search().archive()), flat(ns.archive()));
   EXPECT_EQ(flat(serene.novelty_search().population()), flat(ns.population()));
   EXPECT_EQ(serene.novelty_search().population_novelty(), ns.population_novelty());
-  ASSERT_EQ(serene_budget.rows().size(), ns_budget.rows().size());
-  for (std::size_t r = 0; r < ns_budget.rows().size(); ++r) {
-    EXPECT_EQ(serene_budget.rows()[r].coverage, ns_budget.rows()[r].coverage);
-    EXPECT_EQ(serene_budget.rows()[r].uniformity, ns_budget.rows()[r].uniformity);
+  ASSERT_EQ(metered_serene_budget.log.rows().size(), metered_ns_budget.log.rows().size());
+  for (std::size_t r = 0; r < metered_ns_budget.log.rows().size(); ++r) {
+    EXPECT_EQ(metered_serene_budget.log.rows()[r].coverage, metered_ns_budget.log.rows()[r].coverage);
+    EXPECT_EQ(metered_serene_budget.log.rows()[r].uniformity, metered_ns_budget.log.rows()[r].uniformity);
   }
   EXPECT_EQ(serene.reward_archive().size(), 0u);
   EXPECT_TRUE(serene.emitter_records().empty());
   for (const PhaseRecord& phase : serene.phases()) EXPECT_EQ(phase.phase, SerenePhase::exploration);
-  EXPECT_EQ(serene_budget.rows().back().evals_phase, (std::vector<long>{total, 0, 0}));
+  EXPECT_EQ(metered_serene_budget.log.rows().back().evals_phase, (std::vector<long>{total, 0, 0}));
 }
 
 TEST(SereneScheduler, ExploitsOnlyAfterTheFirstRewardAndAccountsForEveryEvaluation) {
   ToyTask task = edge_reward_task();
   const long total = 20000, chunk = 1000;
-  EvaluationBudget budget(task, total);
+  MeteredBudget metered_budget(task, total);
+  EvaluationBudget& budget = metered_budget.budget;
   Serene serene(settings_with_seed(4), SereneSettings{}, 4);
   serene.run(budget);
-  budget.finish();
+  metered_budget.log.finish();
   ASSERT_GT(serene.reward_archive().size(), 0u);
   const long first_reward = serene.reward_archive().evaluation.front();
   ASSERT_GT(first_reward, 2 * chunk);  // several exploration chunks came first
@@ -102,7 +108,7 @@ TEST(SereneScheduler, ExploitsOnlyAfterTheFirstRewardAndAccountsForEveryEvaluati
   }
   EXPECT_EQ(next, total);
   EXPECT_EQ(budget.used(), total);
-  EXPECT_EQ(budget.rows().back().evals_phase, per_phase);
+  EXPECT_EQ(metered_budget.log.rows().back().evals_phase, per_phase);
   EXPECT_EQ(std::accumulate(per_phase.begin(), per_phase.end(), 0L), total);
   // The first exploitation follows the exploration chunk that met the first reward.
   const auto first_bootstrap = std::find_if(phases.begin(), phases.end(),
@@ -117,12 +123,13 @@ TEST(SereneScheduler, ExploitsOnlyAfterTheFirstRewardAndAccountsForEveryEvaluati
 TEST(SereneScheduler, SpendsExactlyTheBudget) {
   for (long total : {150L, 1066L, 1400L, 4321L, 20000L}) {
     ToyTask task(4, {{0.95, 0.5, 0.03}});
-    EvaluationBudget budget(task, total);
+    MeteredBudget metered_budget(task, total);
+    EvaluationBudget& budget = metered_budget.budget;
     Serene serene(settings_with_seed(3), SereneSettings{}, 4);
     serene.run(budget);
-    budget.finish();
+    metered_budget.log.finish();
     EXPECT_EQ(budget.used(), total);
-    EXPECT_EQ(budget.rows().back().evaluations, total);
+    EXPECT_EQ(metered_budget.log.rows().back().evaluations, total);
     long spent = 0;
     for (const PhaseRecord& phase : serene.phases()) spent += phase.evaluations;
     EXPECT_EQ(spent, total);
@@ -131,7 +138,8 @@ TEST(SereneScheduler, SpendsExactlyTheBudget) {
 
 TEST(SereneScheduler, StagnatedEmittersHandTheirNoveltySampleToTheArchive) {
   ToyTask task = edge_reward_task();
-  EvaluationBudget budget(task, 20000);
+  MeteredBudget metered_budget(task, 20000);
+  EvaluationBudget& budget = metered_budget.budget;
   Serene serene(settings_with_seed(4), SereneSettings{}, 4);
   serene.run(budget);
   const std::size_t window = 120 + 20 * 4 / 6;
@@ -155,7 +163,8 @@ TEST(SereneScheduler, StagnatedEmittersHandTheirNoveltySampleToTheArchive) {
 TEST(SereneScheduler, OneSeedFixesTheRunAndTheExclusionRuleMatters) {
   auto run = [](std::uint64_t seed, NoveltyExclusion exclusion) {
     ToyTask task(4, {{0.95, 0.5, 0.03}});
-    EvaluationBudget budget(task, 15000);
+    MeteredBudget metered_budget(task, 15000);
+    EvaluationBudget& budget = metered_budget.budget;
     SereneSettings settings;
     settings.novelty_exclusion = exclusion;
     Serene serene(settings_with_seed(seed), settings, 4);
@@ -174,14 +183,15 @@ TEST(SereneScheduler, OneAndTwoThreadsGiveTheSameArmRun) {
     redarm::RedarmSettings settings;
     settings.threads = threads;
     redarm::RedarmEvaluator arm(settings);
-    EvaluationBudget budget(arm, 3000);  // seed 1 meets its first reward at evaluation 1903
+    MeteredBudget metered_budget(arm, 3000);
+    EvaluationBudget& budget = metered_budget.budget;  // seed 1 meets its first reward at evaluation 1903
     Serene serene(settings_with_seed(1), SereneSettings{}, arm.problem().genome_size);
     serene.run(budget);
-    budget.finish();
+    metered_budget.log.finish();
     std::vector<double> everything = flat(serene.reward_archive());
     const std::vector<double> archive = flat(serene.novelty_search().archive());
     everything.insert(everything.end(), archive.begin(), archive.end());
-    for (const MetricsRow& row : budget.rows()) everything.push_back(row.coverage);
+    for (const MetricsRow& row : metered_budget.log.rows()) everything.push_back(row.coverage);
     return std::make_pair(everything, serene.tables().front().rows);
   };
   const auto one = run(1), two = run(2);

@@ -5,7 +5,7 @@ add_library(serene_task_curling STATIC
   outcome_statistics.cpp
   soa_table.cpp
 )
-target_link_libraries(serene_task_curling PUBLIC serene_engine PRIVATE serene_algorithms box2d::box2d)
+target_link_libraries(serene_task_curling PUBLIC serene_engine PRIVATE box2d::box2d)
 
 # The task as seen by the shared command line, for serene_curling and serene_campaign.
 add_library(serene_binding_curling STATIC curling_binding.cpp)

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "algorithms/bd_grid.hpp"
+#include "engine/bd_grid.hpp"
 #include "tasks/curling/curling_spec.hpp"
 
 namespace serene::curling {

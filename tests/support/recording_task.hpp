@@ -4,7 +4,7 @@
 #include <map>
 #include <vector>
 
-#include "algorithms/bd_grid.hpp"
+#include "engine/bd_grid.hpp"
 #include "engine/evaluation.hpp"
 
 namespace serene::testing {

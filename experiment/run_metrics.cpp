@@ -1,4 +1,4 @@
-#include "algorithms/run_metrics.hpp"
+#include "experiment/run_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

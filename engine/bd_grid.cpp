@@ -1,4 +1,4 @@
-#include "algorithms/bd_grid.hpp"
+#include "engine/bd_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

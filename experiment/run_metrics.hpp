@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "algorithms/bd_grid.hpp"
+#include "engine/bd_grid.hpp"
 #include "algorithms/policy_set.hpp"
 
 namespace serene {
