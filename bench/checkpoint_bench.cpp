@@ -20,7 +20,6 @@ Checkpoint checkpoint_of(long evaluations) {
   checkpoint.task = "hardmaze";
   checkpoint.algorithm = "serene";
   checkpoint.settings = R"({"budget":500000})";
-  checkpoint.arguments = {"--algo", "serene", "--out", "run"};
   Random random(3);
   Evaluations batch;
   for (long done = 0; done < evaluations; done += 200) {

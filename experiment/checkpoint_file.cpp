@@ -114,8 +114,6 @@ std::string encode_checkpoint(const Checkpoint& checkpoint) {
   out.text(checkpoint.task);
   out.text(checkpoint.algorithm);
   out.text(checkpoint.settings);
-  out.u32(static_cast<std::uint32_t>(checkpoint.arguments.size()));
-  for (const std::string& argument : checkpoint.arguments) out.text(argument);
   out.u64(static_cast<std::uint64_t>(journal.evaluations()));
   out.f64(checkpoint.simulated_seconds);
   out.u64(journal.batches());
@@ -147,8 +145,6 @@ Checkpoint decode_checkpoint(const std::string& bytes) {
   checkpoint.task = in.text();
   checkpoint.algorithm = in.text();
   checkpoint.settings = in.text();
-  const std::uint32_t arguments = in.u32();
-  for (std::uint32_t a = 0; a < arguments; ++a) checkpoint.arguments.push_back(in.text());
   const std::uint64_t evaluations = in.u64();
   checkpoint.simulated_seconds = in.f64();
   const std::uint64_t batches = in.count(kBytesPerBatchHeader);

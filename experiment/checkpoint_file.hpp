@@ -1,14 +1,14 @@
 #pragma once
 // checkpoint.bin: what a run needs to continue after it was stopped. It holds
-// the run's identity (task, algorithm, result-relevant settings, command-line
-// arguments) and its evaluation journal. Little-endian binary, doubles bit
+// the run's identity (task, algorithm, and its settings: --resume takes them
+// back from there) and its evaluation journal. Little-endian binary, doubles bit
 // for bit, a checksum at the end:
 //
 //   magic "SERENECK"              8 bytes
 //   format version                u32 (kCheckpointVersion)
 //   task, algorithm, settings     strings: u32 length + bytes; settings is
-//                                 config.json without "threads", as JSON
-//   arguments                     u32 count, then that many strings
+//                                 config.json without "threads" and "ranks",
+//                                 as JSON
 //   evaluations                   u64
 //   simulated seconds             f64 (time spent simulating them)
 //   batches                       u64 count, then per batch: u64 size,
@@ -24,14 +24,13 @@
 
 namespace serene {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 1 also held the argv
 inline constexpr const char* kCheckpointFileName = "checkpoint.bin";
 
 struct Checkpoint {
   std::string task;
   std::string algorithm;
-  std::string settings;                // JSON text
-  std::vector<std::string> arguments;  // argv[1..] of the run
+  std::string settings;  // JSON text
   double simulated_seconds = 0.0;
   EvaluationJournal journal;
 };

@@ -1,8 +1,6 @@
 #include "experiment/task_binary.hpp"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -26,24 +24,6 @@ namespace fs = std::filesystem;
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-
-// Everything the shared flags resolve to.
-struct CommonFlags {
-  std::string algorithm = default_algorithm_name();
-  long budget = 500000;
-  int threads = 1;  // per rank; the default is the rank's share of its node's cores
-  int ranks = 1;    // not a flag: the ranks the run's batches are spread over
-  std::string out;
-  bool overwrite = false;
-  bool quiet = false;
-  std::string eval;
-  int episode_steps = 0;
-  long metrics_every = 1000;
-  long checkpoint_every = 0;  // 0: no checkpoints
-  std::string resume;         // the run folder to continue
-  AlgorithmSettings algo = settings_with_seed(1);
-  PluginSettings own;  // every algorithm's own settings, bound to its flags
 };
 
 // Writes metrics.csv at most every few seconds while a run goes on, so a
@@ -83,71 +63,15 @@ json row_json(const MetricsRow& row) {
           {"evals_exploration", row.evals_exploration}, {"evals_per_area", row.evals_area}};
 }
 
-json config_json(const CommonFlags& flags, const TaskBinding& task, const BatchEvaluator& evaluator) {
-  const ProblemInfo& problem = evaluator.problem();
-  json config = {{"task", task.name},
-          {"algorithm", flags.algorithm},
-          {"budget", flags.budget},
-          {"seed", flags.algo.seed},
-          {"threads", flags.threads},
-          {"ranks", flags.ranks},
-          {"episode_steps", flags.episode_steps},
-          {"metrics_every", flags.metrics_every},
-          {"algorithm_settings",
-           {{"population", flags.algo.population},
-            {"offspring_per_parent", flags.algo.offspring_per_parent},
-            {"sigma", flags.algo.sigma},
-            {"archive_additions", flags.algo.archive_additions},
-            {"novelty_k", flags.algo.novelty_k}}},
-          {"problem",
-           {{"genome_size", problem.genome_size},
-            {"bd_lower", problem.bd_lower},
-            {"bd_upper", problem.bd_upper},
-            {"reward_areas", problem.reward_areas}}},
-          {"task_settings", task.describe()}};
-  if (flags.checkpoint_every > 0) config["checkpoint_every"] = flags.checkpoint_every;
-  find_algorithm(flags.algorithm).describe(flags.own, problem, config["algorithm_settings"]);
-  return config;
-}
-
-void check_flags(const CommonFlags& flags) {
-  if (flags.threads < 1) throw UsageError("--threads must be at least 1 (got " + std::to_string(flags.threads) + ")");
-  if (flags.episode_steps < 1)
-    throw UsageError("--episode-steps must be at least 1 (got " + std::to_string(flags.episode_steps) + ")");
-  if (!flags.eval.empty()) return;
-  if (flags.budget <= 0) throw UsageError("--budget must be a positive number of evaluations (got " +
-                                          std::to_string(flags.budget) + ")");
-  if (flags.metrics_every <= 0) throw UsageError("--metrics-every must be positive");
-  if (flags.algo.population < 1) throw UsageError("--pop-size must be at least 1");
-  if (flags.algo.offspring_per_parent < 1) throw UsageError("--offspring-per-parent must be at least 1");
-  if (!(flags.algo.sigma > 0) || !std::isfinite(flags.algo.sigma)) throw UsageError("--sigma must be a positive number");
-  if (flags.algo.archive_additions < 0) throw UsageError("--archive-additions must not be negative");
-  if (flags.algo.novelty_k < 1) throw UsageError("--novelty-k must be at least 1");
-  for (const AlgorithmBinding& binding : algorithm_bindings()) {
-    try {
-      binding.check(flags.own);
-    } catch (const std::invalid_argument& error) {
-      throw UsageError(error.what());
-    }
-  }
-}
-
-int replay(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator& evaluator) {
-  check_output_file(flags.out, flags.overwrite);
-  const GenomeMatrix genomes = read_genome_file(flags.eval, evaluator.problem().genome_size);
+int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& evaluator) {
+  check_output_file(config.out, config.overwrite);
+  const GenomeMatrix genomes = read_genome_file(config.eval, evaluator.problem().genome_size);
   Evaluations results;
   evaluator.evaluate(genomes, results);
-  write_file_atomically(flags.out, replay_csv(results, evaluator.final_state_columns()));
-  if (!flags.quiet)
-    std::cout << "serene_" << task.name << ": replayed " << genomes.rows() << " genomes into " << flags.out << '\n';
+  write_file_atomically(config.out, replay_csv(results, evaluator.final_state_columns()));
+  if (!config.quiet)
+    std::cout << "serene_" << task.name << ": replayed " << genomes.rows() << " genomes into " << config.out << '\n';
   return 0;
-}
-
-// What a result depends on: config.json without the thread and rank counts.
-json result_settings(json config) {
-  config.erase("threads");
-  config.erase("ranks");
-  return config;
 }
 
 // "budget (checkpoint: 1000, now: 2000); ..." for every leaf setting that differs.
@@ -166,58 +90,61 @@ std::string settings_differences(const json& stored, const json& now) {
   return differences;
 }
 
-// Refuses to resume a run whose settings (flags given now, or this build's
-// defaults) differ from those the checkpoint was written with.
-void check_same_settings(const Checkpoint& checkpoint, const json& config, const std::string& dir) {
-  json stored;
+// The checkpoint's settings, as JSON.
+json stored_settings(const Checkpoint& checkpoint, const std::string& dir) {
   try {
-    stored = json::parse(checkpoint.settings);
+    return json::parse(checkpoint.settings);
   } catch (const json::exception&) {
     throw UsageError(dir + "/" + kCheckpointFileName + " is corrupt (its settings are not JSON)");
   }
-  const std::string differences = settings_differences(stored, result_settings(config));
+}
+
+// Refuses to resume a run whose settings (flags given now, or this build's
+// defaults) differ from those the checkpoint was written with.
+void check_same_settings(const Checkpoint& checkpoint, const json& config, const std::string& dir) {
+  const std::string differences = settings_differences(stored_settings(checkpoint, dir), result_settings(config));
   if (!differences.empty()) throw UsageError("--resume " + dir + ": settings differ from the checkpoint's: " + differences);
 }
 
-int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator& simulator,
-               const std::vector<std::string>& arguments, std::optional<Checkpoint> resumed) {
+int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator& simulator,
+               std::optional<Checkpoint> resumed) {
   const std::string program = "serene_" + task.name;
   std::unique_ptr<Algorithm> algorithm;
   try {
-    algorithm = find_algorithm(flags.algorithm).make(flags.algo, flags.own, simulator.problem().genome_size);
+    algorithm = find_algorithm(config.algorithm).make(config.search, config.own, simulator.problem().genome_size);
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--algo: ") + error.what());
   }
-  const json config = config_json(flags, task, simulator);
-  const fs::path dir(flags.out);
+  const json record = config_json(config, task, simulator.problem());
+  const fs::path dir(config.out);
   if (resumed) {
-    check_same_settings(*resumed, config, flags.out);
+    check_same_settings(*resumed, record, config.out);
     if (fs::exists(dir / "summary.json")) {
-      std::cout << program << ": " << flags.out << " holds a finished run (summary.json); nothing to resume\n";
+      std::cout << program << ": " << config.out << " holds a finished run (summary.json); nothing to resume\n";
       return 0;
     }
-    prepare_output_dir(flags.out, /*overwrite=*/true);  // proves it writable, removes nothing
-    remove_abandoned_temporaries(flags.out);
+    prepare_output_dir(config.out, /*overwrite=*/true);  // proves it writable, removes nothing
+    remove_abandoned_temporaries(config.out);
   } else {
-    prepare_output_dir(flags.out, flags.overwrite);
+    prepare_output_dir(config.out, config.overwrite);
     // What an earlier run left must not make this one look finished or resumable.
     std::error_code ignored;
     fs::remove(dir / "summary.json", ignored);
     fs::remove(dir / kCheckpointFileName, ignored);
-    write_file_atomically((dir / "config.json").string(), config.dump(2) + "\n");
+    write_file_atomically((dir / "config.json").string(), record.dump(2) + "\n");
   }
 
   // The journal is the checkpoint's payload: a resumed run starts with the
   // stored one and replays it, a fresh run starts empty.
-  const bool checkpointing = flags.checkpoint_every > 0;
+  const bool checkpointing = config.checkpoint_every > 0;
   Checkpoint checkpoint = resumed ? std::move(*resumed)
-                                  : Checkpoint{task.name, flags.algorithm, result_settings(config).dump(), arguments,
-                                               0.0, EvaluationJournal{}};
+                                  : Checkpoint{task.name, config.algorithm, result_settings(record).dump(), 0.0,
+                                               EvaluationJournal{}};
   JournalEvaluator journaled(simulator, checkpoint.journal, checkpoint.simulated_seconds);
   long checkpointed = checkpoint.journal.evaluations();
   const std::string checkpoint_path = (dir / kCheckpointFileName).string();
   const auto save_checkpoint_if_due = [&](long used) {
-    if (!checkpointing || used / flags.checkpoint_every == checkpointed / flags.checkpoint_every) return false;
+    if (!checkpointing || used / config.checkpoint_every == checkpointed / config.checkpoint_every) return false;
     checkpoint.simulated_seconds = journaled.simulated_seconds();
     write_checkpoint(checkpoint_path, checkpoint);
     checkpointed = used;
@@ -225,10 +152,10 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
   };
 
   const int areas = simulator.problem().reward_areas;
-  EvaluationBudget budget(checkpointing ? journaled : simulator, flags.budget);
-  MetricsLog metrics(simulator.problem(), flags.metrics_every);
+  EvaluationBudget budget(checkpointing ? journaled : simulator, config.budget);
+  MetricsLog metrics(simulator.problem(), config.metrics_every);
   MetricsWriter metrics_writer((dir / "metrics.csv").string(), areas);
-  ProgressLine progress(program + " " + flags.algorithm, !flags.quiet);
+  ProgressLine progress(program + " " + config.algorithm, !config.quiet);
   const auto start = std::chrono::steady_clock::now();
   double replay_seconds = -1.0;
   BatchCallback after_batch([&](long used, long total) {
@@ -247,7 +174,7 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
     algorithm->run(budget);
     if (journaled.replaying()) throw JournalMismatch("checkpoint does not match this run/build: the run ended early");
   } catch (const JournalMismatch& error) {
-    throw UsageError("--resume " + flags.out + ": " + error.what());
+    throw UsageError("--resume " + config.out + ": " + error.what());
   }
   metrics.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -279,8 +206,8 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
     summary["algorithm_summary"] = values;
   }
   summary["task"] = task.name;
-  summary["algorithm"] = flags.algorithm;
-  summary["seed"] = flags.algo.seed;
+  summary["algorithm"] = config.algorithm;
+  summary["seed"] = config.search.seed;
   summary["archives"] = archives;
   // Timing of this process; of a resumed run, the simulator time also counts
   // the journaled evaluations when they were first simulated, and the rate
@@ -291,28 +218,29 @@ int experiment(const CommonFlags& flags, const TaskBinding& task, BatchEvaluator
   summary["evaluations_per_second"] = wall > 0 ? simulated_here / wall : 0.0;
   write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");
 
-  if (flags.quiet) return 0;
-  std::cout << program << ": " << flags.algorithm << " ran " << final_row.evaluations << " evaluations in " << wall
+  if (config.quiet) return 0;
+  std::cout << program << ": " << config.algorithm << " ran " << final_row.evaluations << " evaluations in " << wall
             << " s (" << static_cast<long>(summary["evaluations_per_second"].get<double>())
-            << " evals/s); coverage " << final_row.coverage << "; results in " << flags.out << '\n';
+            << " evals/s); coverage " << final_row.coverage << "; results in " << config.out << '\n';
   if (journaled.replayed_evaluations() > 0)
     std::cout << program << ": resumed after " << journaled.replayed_evaluations()
               << " journaled evaluations, replayed in " << replay_seconds << " s\n";
   return 0;
 }
 
-// --resume DIR: reads DIR's checkpoint and parses the run's stored arguments
-// again, followed by those given now, which win; so --threads may change and
-// any other flag given must agree with the run's (experiment() compares the
-// settings). Refuses, before touching anything, whatever cannot continue it.
-Checkpoint prepare_resume(CLI::App& app, CommonFlags& flags, const TaskBinding& task,
-                          const std::vector<std::string>& given) {
-  const std::string dir = flags.resume;
-  if (app.count("--overwrite")) throw UsageError("--resume continues the run in " + dir + "; it cannot take --overwrite");
-  if (app.count("--eval")) throw UsageError("--resume continues a run; it cannot take --eval");
+// --resume DIR: reads DIR's checkpoint, takes the run's settings from it and
+// parses the command line over them again, so that the flags given now win:
+// --threads may change, and any other flag given must agree with the run's
+// (experiment() compares the settings). Refuses, before touching anything,
+// whatever cannot continue it.
+Checkpoint prepare_resume(CLI::App& app, RunConfig& config, const TaskBinding& task,
+                          const std::vector<std::string>& command_line) {
+  const std::string dir = config.resume;
+  if (config.overwrite) throw UsageError("--resume continues the run in " + dir + "; it cannot take --overwrite");
+  if (!config.eval.empty()) throw UsageError("--resume continues a run; it cannot take --eval");
   std::error_code error;
-  if (app.count("--out") && !fs::equivalent(flags.out, dir, error))
-    throw UsageError("--resume continues the run in " + dir + "; --out " + flags.out + " names another folder");
+  if (!config.out.empty() && !fs::equivalent(config.out, dir, error))
+    throw UsageError("--resume continues the run in " + dir + "; --out " + config.out + " names another folder");
   const std::string path = (fs::path(dir) / kCheckpointFileName).string();
   if (!fs::exists(path, error)) throw UsageError(dir + " holds no checkpoint (no " + path + ")");
   Checkpoint checkpoint;
@@ -323,20 +251,20 @@ Checkpoint prepare_resume(CLI::App& app, CommonFlags& flags, const TaskBinding& 
   }
   if (checkpoint.task != task.name)
     throw UsageError(dir + " holds a checkpoint of task " + checkpoint.task + "; this is serene_" + task.name);
-  if (app.count("--algo") && flags.algorithm != checkpoint.algorithm)
+  if (app.count("--algo") && config.algorithm != checkpoint.algorithm)
     throw UsageError(dir + " holds a checkpoint of algorithm " + checkpoint.algorithm + "; --algo " +
-                     flags.algorithm + " was given");
+                     config.algorithm + " was given");
 
-  std::vector<std::string> arguments = checkpoint.arguments;
-  arguments.insert(arguments.end(), given.begin(), given.end());
-  std::reverse(arguments.begin(), arguments.end());  // CLI11 takes them last first
-  for (CLI::Option* option : app.get_options()) option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   try {
-    app.parse(arguments);
-  } catch (const CLI::ParseError& bad) {
-    throw UsageError(path + ": its arguments do not parse in this build: " + bad.what());
+    read_result_settings(stored_settings(checkpoint, dir), task, config);
+  } catch (const json::exception& bad) {
+    throw UsageError(path + ": its settings do not fit this build: " + bad.what());
+  } catch (const std::invalid_argument& bad) {
+    throw UsageError(path + ": its settings do not fit this build: " + bad.what());
   }
-  flags.out = dir;
+  std::vector<std::string> arguments(command_line.rbegin(), command_line.rend() - 1);  // CLI11 takes them last first
+  app.parse(arguments);  // parsed once already: it cannot fail now
+  config.out = dir;
   return checkpoint;
 }
 
@@ -344,15 +272,12 @@ Checkpoint prepare_resume(CLI::App& app, CommonFlags& flags, const TaskBinding& 
 
 int run_task_binary(int argc, char** argv, const TaskBinding& task) {
   RankWorld world(argc, argv);
-  return run_task(argc, argv, task, world);
+  return run_task(task, default_run_config(task, world), std::vector<std::string>(argv, argv + argc), world);
 }
 
-int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& world) {
+int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::string>& command_line,
+             const RankWorld& world) {
   const std::string program = "serene_" + task.name;
-  CommonFlags flags;
-  flags.episode_steps = task.default_episode_steps;
-  flags.threads = world.threads_per_rank();
-  flags.ranks = world.size();
   // Only rank 0 prints and writes; every way out of it releases the workers.
   // Every rank parses the same flags, so a worker usually fails its setup
   // just as rank 0 does; it then answers rank 0's batches with its error.
@@ -372,46 +297,12 @@ int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& wo
   CLI::App app{program + ": run a search algorithm on the " + task.name +
                " task, or replay genomes (--eval)."};
   app.set_help_flag("-h,--help", "Print this help and exit");
-  app.add_option("--algo", flags.algorithm, "Search algorithm: " + [] {
-    std::string names;
-    for (const std::string& n : algorithm_names()) names += (names.empty() ? "" : "|") + n;
-    return names;
-  }())->capture_default_str();
-  app.add_option("--budget", flags.budget, "Evaluations to spend (the paper: 500000)")->capture_default_str();
-  app.add_option("--seed", flags.algo.seed, "Seed of every random draw; one seed fixes a run")->capture_default_str();
-  app.add_option("--threads", flags.threads,
-                 "Threads that evaluate a batch, per MPI rank (default: all cores, shared among the ranks of a node)")
-      ->capture_default_str();
-  app.add_option("--out", flags.out,
-                 "Run folder (experiment) or results CSV (with --eval); required but with --resume");
-  app.add_flag("--overwrite", flags.overwrite, "Replace the results already in --out");
-  app.add_flag("--quiet", flags.quiet, "No progress line and no closing line; errors are still printed");
-  app.add_option("--eval", flags.eval,
-                 "Replay mode: evaluate the genomes of this CSV (one per row, genes only, optional header)");
-  app.add_option("--episode-steps", flags.episode_steps, "Steps of an episode")->capture_default_str();
-  app.add_option("--metrics-every", flags.metrics_every, "A metrics.csv row every this many evaluations")
-      ->capture_default_str();
-  app.add_option("--checkpoint-every", flags.checkpoint_every,
-                 "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--resume", flags.resume,
-                 "Continue the run in this folder from its checkpoint, with its own arguments "
-                 "(--threads may change; other flags given must agree)");
-  app.add_option("--pop-size", flags.algo.population, "Population size M (RND: genomes per generation)")
-      ->capture_default_str();
-  app.add_option("--offspring-per-parent", flags.algo.offspring_per_parent, "Offspring per parent m")
-      ->capture_default_str();
-  app.add_option("--sigma", flags.algo.sigma, "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
-      ->capture_default_str();
-  app.add_option("--archive-additions", flags.algo.archive_additions, "Policies added to the novelty archive per generation N_Q")
-      ->capture_default_str();
-  app.add_option("--novelty-k", flags.algo.novelty_k, "Nearest neighbours k of the novelty")->capture_default_str();
-  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(app, flags.own);
-  if (task.add_options) task.add_options(app);
-
+  add_run_options(app, config, task);
   try {
-    app.parse(argc, argv);
-    if (flags.out.empty() && flags.resume.empty()) throw CLI::RequiredError("--out");
+    std::vector<std::string> arguments(command_line.rbegin(), command_line.rend() - 1);  // CLI11 takes them last first
+    app.name(command_line.front());
+    app.parse(arguments);
+    if (config.out.empty() && config.resume.empty()) throw CLI::RequiredError("--out");
   } catch (const CLI::CallForHelp&) {
     if (world.is_root()) std::cout << app.help();
     return finish(0, "");
@@ -420,13 +311,16 @@ int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& wo
   }
 
   try {
-    const std::vector<std::string> arguments(argv + 1, argv + argc);
     std::optional<Checkpoint> resumed;
-    if (!flags.resume.empty()) resumed = prepare_resume(app, flags, task, arguments);
-    check_flags(flags);
+    if (!config.resume.empty()) resumed = prepare_resume(app, config, task, command_line);
+    try {
+      check_run_config(config);
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(error.what());
+    }
     std::unique_ptr<BatchEvaluator> evaluator;
     try {
-      evaluator = task.make_evaluator(TaskRuntime{flags.threads, flags.episode_steps, flags.algo.seed});
+      evaluator = task.make_evaluator(TaskRuntime{config.threads, config.episode_steps, config.search.seed}, config.own);
     } catch (const std::invalid_argument& error) {
       throw UsageError(error.what());
     }
@@ -436,8 +330,8 @@ int run_task(int argc, char** argv, const TaskBinding& task, const RankWorld& wo
     }
     const std::unique_ptr<BatchEvaluator> spread = world.spread(*evaluator);
     BatchEvaluator& batches = spread ? *spread : *evaluator;
-    return finish(flags.eval.empty() ? experiment(flags, task, batches, arguments, std::move(resumed))
-                                     : replay(flags, task, batches),
+    return finish(config.eval.empty() ? experiment(config, task, batches, std::move(resumed))
+                                      : replay(config, task, batches),
                   "");
   } catch (const UsageError& error) {
     return finish(2, error.what());

@@ -11,6 +11,7 @@
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/run_folder.hpp"
+#include "apps/campaign/task_registry.hpp"
 #include "apps/campaign/worker_share.hpp"
 
 namespace serene {
@@ -155,18 +156,33 @@ TEST(CampaignGrid, ReconcileExtendsOnlyWhenAskedAndNeverChangesBudgetsOrRunFlags
   expect_refused([&] { reconcile(recorded, other_flags, true); }, "run flags");
 }
 
-TEST(RunCommand, EachFolderStateGetsTheArgumentsThatCompleteIt) {
+TEST(RunCommand, EachFolderStateGetsTheConfigurationThatCompletesIt) {
+  const TaskBinding task = make_task_binding("redarm");
   const RunSpec run{"redarm", "ns", 4, 3000};
   const RunResources resources{2, 500};
-  const std::vector<std::string> fresh = run_arguments(run, "D", RunFolderState::absent, resources, {"--sigma", "0.1"});
-  EXPECT_EQ(fresh, (Names{"--algo", "ns", "--budget", "3000", "--seed", "4", "--out", "D", "--threads", "2", "--quiet",
-                          "--checkpoint-every", "500", "--sigma", "0.1"}));
-  const std::vector<std::string> again = run_arguments(run, "D", RunFolderState::partial, {1, 0}, {});
-  EXPECT_EQ(again, (Names{"--algo", "ns", "--budget", "3000", "--seed", "4", "--out", "D", "--threads", "1", "--quiet",
-                          "--overwrite"}));
-  // The checkpoint holds the run's own flags: only where and on how many threads.
-  EXPECT_EQ(run_arguments(run, "D", RunFolderState::resumable, resources, {"--sigma", "0.1"}),
-            (Names{"--resume", "D", "--threads", "2", "--quiet"}));
+  const CampaignRun fresh = campaign_run(run, "D", RunFolderState::absent, resources, {"--sigma", "0.1"}, task);
+  EXPECT_EQ(fresh.config.algorithm, "ns");
+  EXPECT_EQ(fresh.config.budget, 3000);
+  EXPECT_EQ(fresh.config.search.seed, 4u);
+  EXPECT_EQ(fresh.config.out, "D");
+  EXPECT_EQ(fresh.config.threads, 2);
+  EXPECT_TRUE(fresh.config.quiet);
+  EXPECT_FALSE(fresh.config.overwrite);
+  EXPECT_EQ(fresh.config.checkpoint_every, 500);
+  EXPECT_EQ(fresh.config.episode_steps, task.default_episode_steps);
+  EXPECT_TRUE(fresh.config.resume.empty());
+  EXPECT_EQ(fresh.flags, (Names{"--sigma", "0.1"}));
+  const CampaignRun again = campaign_run(run, "D", RunFolderState::partial, {1, 0}, {}, task);
+  EXPECT_TRUE(again.config.overwrite);
+  EXPECT_EQ(again.config.threads, 1);
+  EXPECT_EQ(again.config.checkpoint_every, 0);
+  // The checkpoint holds the run's own settings: only where and on how many threads.
+  const CampaignRun resumed = campaign_run(run, "D", RunFolderState::resumable, resources, {"--sigma", "0.1"}, task);
+  EXPECT_EQ(resumed.config.resume, "D");
+  EXPECT_TRUE(resumed.config.out.empty());
+  EXPECT_EQ(resumed.config.threads, 2);
+  EXPECT_TRUE(resumed.config.quiet);
+  EXPECT_TRUE(resumed.flags.empty());
 }
 
 TEST(RunFolder, StateFollowsTheFilesAndTemporariesAreCleared) {

@@ -216,7 +216,7 @@ TEST_F(RedarmCheckpoints, RefusesWhatCannotContinueTheRun) {
   std::string version = good;
   version[8] = 9;
   with_checkpoint(version);
-  expect_refusal(resume, ns, "has format version 9; this build reads version 1");
+  expect_refusal(resume, ns, "has format version 9; this build reads version 2");
   std::string magic = good;
   magic[0] = 'x';
   with_checkpoint(magic);

@@ -31,7 +31,6 @@ Checkpoint awkward_checkpoint() {
   checkpoint.task = "redarm";
   checkpoint.algorithm = "serene";
   checkpoint.settings = R"({"budget":1000,"seed":7})";
-  checkpoint.arguments = {"--algo", "serene", "--out", "a folder/with spaces", ""};
   checkpoint.simulated_seconds = 0.1 + 0.2;
   const double denormal = std::numeric_limits<double>::denorm_min();
   checkpoint.journal.append(0x0123456789ABCDEFull, outcomes_of({-0.0, denormal, 1e308, 0.1 + 0.2}, {0.0, 0.999999999999}, {-1, 2}));
@@ -56,7 +55,6 @@ TEST(CheckpointFile, RoundTripIsBitExact) {
   EXPECT_EQ(read.task, original.task);
   EXPECT_EQ(read.algorithm, original.algorithm);
   EXPECT_EQ(read.settings, original.settings);
-  EXPECT_EQ(read.arguments, original.arguments);
   EXPECT_EQ(std::memcmp(&read.simulated_seconds, &original.simulated_seconds, sizeof(double)), 0);
   EXPECT_TRUE(read.journal == original.journal);  // bitwise: -0.0 and the denormal survive
   EXPECT_EQ(read.journal.batches(), 3u);
@@ -69,7 +67,7 @@ TEST(CheckpointFile, RoundTripIsBitExact) {
 TEST(CheckpointFile, IsLittleEndianWithTheDocumentedLayout) {
   const std::string bytes = encode_checkpoint(awkward_checkpoint());
   EXPECT_EQ(bytes.substr(0, 8), "SERENECK");
-  EXPECT_EQ(bytes.substr(8, 4), std::string("\x01\x00\x00\x00", 4));  // version 1
+  EXPECT_EQ(bytes.substr(8, 4), std::string("\x02\x00\x00\x00", 4));  // version 2
   EXPECT_EQ(bytes.substr(12, 10), std::string("\x06\x00\x00\x00redarm", 10));
   // The last record (bd_x, bd_y, reward, area) ends where the 8-byte checksum starts.
   EXPECT_EQ(bytes.substr(bytes.size() - 8 - 20, 8), std::string("\x00\x00\x00\x00\x00\x00\xF0\xBF", 8));  // -1.0
@@ -83,8 +81,8 @@ TEST(CheckpointFile, RefusesBadMagicOtherVersionsTruncationAndCorruption) {
   EXPECT_NE(error_of(magic).find("bad magic"), std::string::npos);
   EXPECT_NE(error_of("").find("bad magic"), std::string::npos);
   std::string version = good;
-  version[8] = 2;
-  EXPECT_EQ(error_of(version), "has format version 2; this build reads version 1");
+  version[8] = 1;
+  EXPECT_EQ(error_of(version), "has format version 1; this build reads version 2");
   for (std::size_t size = 8; size < good.size(); ++size) {
     SCOPED_TRACE(size);
     EXPECT_EQ(error_of(good.substr(0, size)), "is truncated");

@@ -9,10 +9,10 @@ add_library(serene_campaign_lib STATIC
   run_folder.cpp
   task_registry.cpp
 )
-target_link_libraries(serene_campaign_lib PUBLIC serene_experiment
-  PRIVATE serene_binding_redarm serene_binding_hardmaze serene_binding_curling)
+# Every task binding tasks/ built (each task's CMakeLists adds its own).
+get_property(task_bindings GLOBAL PROPERTY SERENE_TASK_BINDINGS)
+target_link_libraries(serene_campaign_lib PUBLIC serene_experiment PRIVATE ${task_bindings})
 if(mujoco_FOUND)
-  target_link_libraries(serene_campaign_lib PRIVATE serene_binding_antmaze)
   target_compile_definitions(serene_campaign_lib PRIVATE SERENE_WITH_ANTMAZE)
 endif()
 

@@ -104,8 +104,8 @@ CampaignTally run_campaign(const CampaignGrid& grid, const CampaignOptions& opti
       int code = 1;
       try {
         remove_leftover_temporaries(run.folder);
-        code = run_in_process(make_task_binding(run.spec.task),
-                              run_arguments(run.spec, run.folder, run.state, resources, grid.run_arguments));
+        const TaskBinding task = make_task_binding(run.spec.task);
+        code = run_in_process(task, campaign_run(run.spec, run.folder, run.state, resources, grid.run_arguments, task));
       } catch (const std::exception& error) {  // the file system failing under the campaign
         std::cerr << "serene_campaign: error: " + run_name(run.spec) + ": " + error.what() + "\n" << std::flush;
       }

@@ -1,6 +1,6 @@
 #pragma once
-// One run of a campaign as a task-binary command line, executed in this
-// process through run_task_binary().
+// One run of a campaign as the task binary would run it, executed in this
+// process through run_task().
 #include <string>
 #include <vector>
 
@@ -11,18 +11,24 @@
 namespace serene {
 
 struct RunResources {
-  int threads = 1;            // --threads of the run
-  long checkpoint_every = 0;  // --checkpoint-every of the run; 0: not passed
+  int threads = 1;            // threads of the run
+  long checkpoint_every = 0;  // the run's checkpoint interval; 0: none
 };
 
-// The arguments (without the program name) that bring `folder` from `state`
-// to complete: a fresh run, the same with --overwrite for a partial folder,
-// or --resume for a checkpointed one (the checkpoint holds the run's flags).
-std::vector<std::string> run_arguments(const RunSpec& run, const std::string& folder, RunFolderState state,
-                                       const RunResources& resources, const std::vector<std::string>& extra);
+// What brings `folder` from `state` to complete: a fresh run, the same
+// overwriting a partial folder, or the resumption of a checkpointed one
+// (whose checkpoint holds the run's settings). `flags` are the grid's run
+// flags, parsed over `config` as the binary parses its own; none for a
+// resumption.
+struct CampaignRun {
+  RunConfig config;
+  std::vector<std::string> flags;
+};
+CampaignRun campaign_run(const RunSpec& run, const std::string& folder, RunFolderState state,
+                         const RunResources& resources, const std::vector<std::string>& run_flags,
+                         const TaskBinding& task);
 
-// run_task_binary() on these arguments, as serene_<task> would run them;
-// returns its exit code.
-int run_in_process(const TaskBinding& task, const std::vector<std::string>& arguments);
+// run_task() on it, as serene_<task> would run it; returns its exit code.
+int run_in_process(const TaskBinding& task, const CampaignRun& run);
 
 }  // namespace serene

@@ -11,23 +11,46 @@
 
 namespace serene {
 
-std::vector<std::string> known_task_names() { return {"redarm", "hardmaze", "curling", "antmaze"}; }
+namespace {
+
+struct TaskEntry {
+  std::string name;
+  TaskBinding (*binding)();  // null: not built here
+};
+
+// Every task of the project, in the order --tasks lists them.
+const std::vector<TaskEntry>& task_entries() {
+  static const std::vector<TaskEntry> entries = {
+      {"redarm", redarm_binding},
+      {"hardmaze", hardmaze_binding},
+      {"curling", curling_binding},
+#ifdef SERENE_WITH_ANTMAZE
+      {"antmaze", antmaze_binding},
+#else
+      {"antmaze", nullptr},  // needs MuJoCo
+#endif
+  };
+  return entries;
+}
+
+}  // namespace
+
+std::vector<std::string> known_task_names() {
+  std::vector<std::string> names;
+  for (const TaskEntry& entry : task_entries()) names.push_back(entry.name);
+  return names;
+}
 
 std::vector<std::string> built_task_names() {
-#ifdef SERENE_WITH_ANTMAZE
-  return {"redarm", "hardmaze", "curling", "antmaze"};
-#else
-  return {"redarm", "hardmaze", "curling"};
-#endif
+  std::vector<std::string> names;
+  for (const TaskEntry& entry : task_entries())
+    if (entry.binding) names.push_back(entry.name);
+  return names;
 }
 
 TaskBinding make_task_binding(const std::string& name) {
-  if (name == "redarm") return redarm_binding();
-  if (name == "hardmaze") return hardmaze_binding();
-  if (name == "curling") return curling_binding();
-#ifdef SERENE_WITH_ANTMAZE
-  if (name == "antmaze") return antmaze_binding();
-#endif
+  for (const TaskEntry& entry : task_entries())
+    if (entry.name == name && entry.binding) return entry.binding();
   throw std::invalid_argument("task " + name + " is not built here");
 }
 

@@ -23,6 +23,7 @@ target_compile_definitions(serene_task_antmaze PRIVATE
 # The task as seen by the shared command line, for serene_antmaze and serene_campaign.
 add_library(serene_binding_antmaze STATIC antmaze_binding.cpp)
 target_link_libraries(serene_binding_antmaze PUBLIC serene_experiment PRIVATE serene_task_antmaze)
+set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_antmaze)  # serene_campaign links it
 
 add_executable(serene_antmaze main.cpp)
 target_link_libraries(serene_antmaze PRIVATE serene_binding_antmaze)

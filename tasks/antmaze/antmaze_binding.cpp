@@ -16,31 +16,38 @@ struct AntmazeFlags {
 }  // namespace
 
 TaskBinding antmaze_binding() {
-  auto flags = std::make_shared<AntmazeFlags>();
   TaskBinding task;
   task.name = "antmaze";
   task.default_episode_steps = antmaze::kEpisodeSteps;
-  task.add_options = [flags](CLI::App& app) {
-    app.add_option("--model", flags->model_path, "MJCF model of the ant in the maze")->capture_default_str();
-    app.add_option("--reset-noise", flags->reset_noise,
+  task.add_options = [](CLI::App& app, PluginSettings& own) {
+    AntmazeFlags& flags = own.get<AntmazeFlags>();
+    app.add_option("--model", flags.model_path, "MJCF model of the ant in the maze")->capture_default_str();
+    app.add_option("--reset-noise", flags.reset_noise,
                    "on: every episode starts from qpos0 + U(-0.1, 0.1), velocity N(0, 0.1^2), drawn once from "
                    "--seed (the original); off: from qpos0 at rest")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
   };
-  task.describe = [flags] {
+  task.describe = [](const PluginSettings& own) {
+    const AntmazeFlags flags = own.value<AntmazeFlags>();
     // Reward areas in BD units (to_bd's centre and scale), for plots.
     return nlohmann::json{
-        {"model", flags->model_path},
-        {"reset_noise", flags->reset_noise},
+        {"model", flags.model_path},
+        {"reset_noise", flags.reset_noise},
         {"frame_skip", antmaze::kFrameSkip},
         {"reward_areas", reward_areas_json(antmaze::kRewardAreas, antmaze::kArenaCentre, antmaze::kArenaSize)}};
   };
-  task.make_evaluator = [flags](const TaskRuntime& runtime) {
+  task.read = [](const nlohmann::json& settings, PluginSettings& own) {
+    AntmazeFlags& flags = own.get<AntmazeFlags>();
+    settings.at("model").get_to(flags.model_path);
+    settings.at("reset_noise").get_to(flags.reset_noise);
+  };
+  task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
+    const AntmazeFlags flags = own.value<AntmazeFlags>();
     antmaze::AntmazeSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
-    settings.reset_noise = flags->reset_noise == "on";
+    settings.reset_noise = flags.reset_noise == "on";
     settings.seed = runtime.seed;
     // MuJoCo's XML loader keeps the last parsed model in a global (for
     // mj_saveLastXML): runs side by side in serene_campaign load one at a time.
@@ -48,7 +55,7 @@ TaskBinding antmaze_binding() {
     std::shared_ptr<const antmaze::AntModel> model;
     {
       const std::lock_guard<std::mutex> lock(loading);
-      model = std::make_shared<const antmaze::AntModel>(flags->model_path);
+      model = std::make_shared<const antmaze::AntModel>(flags.model_path);
     }
     return std::unique_ptr<BatchEvaluator>(new antmaze::AntmazeEvaluator(model, settings));
   };

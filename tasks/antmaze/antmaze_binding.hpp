@@ -1,10 +1,10 @@
 #pragma once
 // The ant maze as a task of the shared command line (serene_antmaze, serene_campaign).
-#include "experiment/task_binary.hpp"
+#include "experiment/task_binding.hpp"
 
 namespace serene {
 
-// A fresh binding owning its flag values, so that several runs can coexist.
+// Its binding; its settings live in the run's PluginSettings.
 TaskBinding antmaze_binding();
 
 }  // namespace serene

@@ -10,6 +10,7 @@ target_link_libraries(serene_task_curling PUBLIC serene_engine PRIVATE box2d::bo
 # The task as seen by the shared command line, for serene_curling and serene_campaign.
 add_library(serene_binding_curling STATIC curling_binding.cpp)
 target_link_libraries(serene_binding_curling PUBLIC serene_experiment PRIVATE serene_task_curling)
+set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_curling)  # serene_campaign links it
 
 add_executable(serene_curling main.cpp)
 target_link_libraries(serene_curling PRIVATE serene_binding_curling)

@@ -23,25 +23,28 @@ nlohmann::json walls_json() {
 }  // namespace
 
 TaskBinding curling_binding() {
-  auto flags = std::make_shared<CurlingFlags>();
   TaskBinding task;
   task.name = "curling";
   task.default_episode_steps = curling::kEpisodeSteps;
-  task.add_options = [flags](CLI::App& app) {
-    app.add_option("--backend", flags->backend, "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)")
+  task.add_options = [](CLI::App& app, PluginSettings& own) {
+    app.add_option("--backend", own.get<CurlingFlags>().backend,
+                   "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)")
         ->check(CLI::IsMember({"soa", "box2d"}))
         ->capture_default_str();
   };
-  task.describe = [flags] {
-    return nlohmann::json{{"backend", flags->backend},
+  task.describe = [](const PluginSettings& own) {
+    return nlohmann::json{{"backend", own.value<CurlingFlags>().backend},
                           {"reward_areas", reward_areas_json(curling::kRewardAreas)},
                           {"walls", walls_json()}};
   };
-  task.make_evaluator = [flags](const TaskRuntime& runtime) {
+  task.read = [](const nlohmann::json& settings, PluginSettings& own) {
+    settings.at("backend").get_to(own.get<CurlingFlags>().backend);
+  };
+  task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     curling::CurlingSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
-    settings.backend = curling::parse_backend(flags->backend);
+    settings.backend = curling::parse_backend(own.value<CurlingFlags>().backend);
     return std::unique_ptr<BatchEvaluator>(new curling::CurlingEvaluator(settings));
   };
   return task;

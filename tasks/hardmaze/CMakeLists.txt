@@ -13,6 +13,7 @@ target_compile_definitions(serene_task_hardmaze PRIVATE
 # The task as seen by the shared command line, for serene_hardmaze and serene_campaign.
 add_library(serene_binding_hardmaze STATIC hardmaze_binding.cpp)
 target_link_libraries(serene_binding_hardmaze PUBLIC serene_experiment PRIVATE serene_task_hardmaze)
+set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_hardmaze)  # serene_campaign links it
 
 add_executable(serene_hardmaze main.cpp)
 target_link_libraries(serene_hardmaze PRIVATE serene_binding_hardmaze)

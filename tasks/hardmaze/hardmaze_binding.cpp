@@ -13,25 +13,28 @@ struct HardmazeFlags {
 }  // namespace
 
 TaskBinding hardmaze_binding() {
-  auto flags = std::make_shared<HardmazeFlags>();
   TaskBinding task;
   task.name = "hardmaze";
   task.default_episode_steps = hardmaze::kEpisodeSteps;
-  task.add_options = [flags](CLI::App& app) {
-    app.add_option("--map", flags->map_path, "Maze bitmap (binary PBM, P4), covering the 600 x 600 world")
+  task.add_options = [](CLI::App& app, PluginSettings& own) {
+    app.add_option("--map", own.get<HardmazeFlags>().map_path, "Maze bitmap (binary PBM, P4), covering the 600 x 600 world")
         ->capture_default_str();
   };
-  task.describe = [flags] {
+  task.describe = [](const PluginSettings& own) {
     // Reward areas in BD units (world / 600), for plots; the map for backgrounds.
-    return nlohmann::json{{"map", flags->map_path},
+    return nlohmann::json{{"map", own.value<HardmazeFlags>().map_path},
                           {"world_size", hardmaze::kWorldSize},
                           {"reward_areas", reward_areas_json(hardmaze::kRewardAreas, 0.0, hardmaze::kWorldSize)}};
   };
-  task.make_evaluator = [flags](const TaskRuntime& runtime) {
+  task.read = [](const nlohmann::json& settings, PluginSettings& own) {
+    settings.at("map").get_to(own.get<HardmazeFlags>().map_path);
+  };
+  task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     hardmaze::HardmazeSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
-    auto map = std::make_shared<const hardmaze::MazeMap>(hardmaze::read_pbm(flags->map_path), hardmaze::kWorldSize);
+    auto map = std::make_shared<const hardmaze::MazeMap>(hardmaze::read_pbm(own.value<HardmazeFlags>().map_path),
+                                                         hardmaze::kWorldSize);
     return std::unique_ptr<BatchEvaluator>(new hardmaze::HardmazeEvaluator(map, settings));
   };
   return task;

@@ -13,25 +13,28 @@ struct RedarmFlags {
 }  // namespace
 
 TaskBinding redarm_binding() {
-  auto flags = std::make_shared<RedarmFlags>();
   TaskBinding task;
   task.name = "redarm";
   task.default_episode_steps = redarm::kEpisodeSteps;
-  task.add_options = [flags](CLI::App& app) {
-    app.add_option("--reward-mode", flags->reward_mode,
+  task.add_options = [](CLI::App& app, PluginSettings& own) {
+    app.add_option("--reward-mode", own.get<RedarmFlags>().reward_mode,
                    "final: reward from the end effector at the episode's end (the paper); "
                    "stop: only arms stopped by an illegal move are rewarded (the released code)")
         ->check(CLI::IsMember({"final", "stop"}))
         ->capture_default_str();
   };
-  task.describe = [flags] {
-    return nlohmann::json{{"reward_mode", flags->reward_mode}, {"reward_areas", reward_areas_json(redarm::kRewardAreas)}};
+  task.describe = [](const PluginSettings& own) {
+    return nlohmann::json{{"reward_mode", own.value<RedarmFlags>().reward_mode},
+                          {"reward_areas", reward_areas_json(redarm::kRewardAreas)}};
   };
-  task.make_evaluator = [flags](const TaskRuntime& runtime) {
+  task.read = [](const nlohmann::json& settings, PluginSettings& own) {
+    settings.at("reward_mode").get_to(own.get<RedarmFlags>().reward_mode);
+  };
+  task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     redarm::RedarmSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
-    settings.reward_mode = redarm::parse_reward_mode(flags->reward_mode);
+    settings.reward_mode = redarm::parse_reward_mode(own.value<RedarmFlags>().reward_mode);
     return std::unique_ptr<BatchEvaluator>(new redarm::RedarmEvaluator(settings));
   };
   return task;

@@ -1,0 +1,131 @@
+#include "experiment/run_config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "algorithms/bindings/algorithm_binding.hpp"
+
+namespace serene {
+
+using json = nlohmann::json;
+
+RunConfig default_run_config(const TaskBinding& task, const RankWorld& world) {
+  RunConfig config;
+  config.algorithm = default_algorithm_name();
+  config.episode_steps = task.default_episode_steps;
+  config.threads = world.threads_per_rank();
+  config.ranks = world.size();
+  return config;
+}
+
+void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) {
+  app.add_option("--algo", config.algorithm, "Search algorithm: " + [] {
+    std::string names;
+    for (const std::string& n : algorithm_names()) names += (names.empty() ? "" : "|") + n;
+    return names;
+  }())->capture_default_str();
+  app.add_option("--budget", config.budget, "Evaluations to spend (the paper: 500000)")->capture_default_str();
+  app.add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")->capture_default_str();
+  app.add_option("--threads", config.threads,
+                 "Threads that evaluate a batch, per MPI rank (default: all cores, shared among the ranks of a node)")
+      ->capture_default_str();
+  app.add_option("--out", config.out,
+                 "Run folder (experiment) or results CSV (with --eval); required but with --resume");
+  app.add_flag("--overwrite", config.overwrite, "Replace the results already in --out");
+  app.add_flag("--quiet", config.quiet, "No progress line and no closing line; errors are still printed");
+  app.add_option("--eval", config.eval,
+                 "Replay mode: evaluate the genomes of this CSV (one per row, genes only, optional header)");
+  app.add_option("--episode-steps", config.episode_steps, "Steps of an episode")->capture_default_str();
+  app.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
+      ->capture_default_str();
+  app.add_option("--checkpoint-every", config.checkpoint_every,
+                 "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--resume", config.resume,
+                 "Continue the run in this folder from its checkpoint, with its own settings "
+                 "(--threads may change; other flags given must agree)");
+  AlgorithmSettings& search = config.search;
+  app.add_option("--pop-size", search.population, "Population size M (RND: genomes per generation)")
+      ->capture_default_str();
+  app.add_option("--offspring-per-parent", search.offspring_per_parent, "Offspring per parent m")
+      ->capture_default_str();
+  app.add_option("--sigma", search.sigma, "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
+      ->capture_default_str();
+  app.add_option("--archive-additions", search.archive_additions,
+                 "Policies added to the novelty archive per generation N_Q")
+      ->capture_default_str();
+  app.add_option("--novelty-k", search.novelty_k, "Nearest neighbours k of the novelty")->capture_default_str();
+  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(app, config.own);
+  if (task.add_options) task.add_options(app, config.own);
+}
+
+void check_run_config(const RunConfig& config) {
+  const auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
+  if (config.threads < 1) fail("--threads must be at least 1 (got " + std::to_string(config.threads) + ")");
+  if (config.episode_steps < 1)
+    fail("--episode-steps must be at least 1 (got " + std::to_string(config.episode_steps) + ")");
+  if (!config.eval.empty()) return;
+  if (config.budget <= 0)
+    fail("--budget must be a positive number of evaluations (got " + std::to_string(config.budget) + ")");
+  if (config.metrics_every <= 0) fail("--metrics-every must be positive");
+  const AlgorithmSettings& search = config.search;
+  if (search.population < 1) fail("--pop-size must be at least 1");
+  if (search.offspring_per_parent < 1) fail("--offspring-per-parent must be at least 1");
+  if (!(search.sigma > 0) || !std::isfinite(search.sigma)) fail("--sigma must be a positive number");
+  if (search.archive_additions < 0) fail("--archive-additions must not be negative");
+  if (search.novelty_k < 1) fail("--novelty-k must be at least 1");
+  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.check(config.own);
+}
+
+json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem) {
+  const AlgorithmSettings& search = config.search;
+  json record = {{"task", task.name},
+                 {"algorithm", config.algorithm},
+                 {"budget", config.budget},
+                 {"seed", search.seed},
+                 {"threads", config.threads},
+                 {"ranks", config.ranks},
+                 {"episode_steps", config.episode_steps},
+                 {"metrics_every", config.metrics_every},
+                 {"algorithm_settings",
+                  {{"population", search.population},
+                   {"offspring_per_parent", search.offspring_per_parent},
+                   {"sigma", search.sigma},
+                   {"archive_additions", search.archive_additions},
+                   {"novelty_k", search.novelty_k}}},
+                 {"problem",
+                  {{"genome_size", problem.genome_size},
+                   {"bd_lower", problem.bd_lower},
+                   {"bd_upper", problem.bd_upper},
+                   {"reward_areas", problem.reward_areas}}},
+                 {"task_settings", task.describe(config.own)}};
+  if (config.checkpoint_every > 0) record["checkpoint_every"] = config.checkpoint_every;
+  find_algorithm(config.algorithm).describe(config.own, problem, record["algorithm_settings"]);
+  return record;
+}
+
+json result_settings(json config) {
+  config.erase("threads");
+  config.erase("ranks");
+  return config;
+}
+
+void read_result_settings(const json& record, const TaskBinding& task, RunConfig& config) {
+  record.at("algorithm").get_to(config.algorithm);
+  record.at("budget").get_to(config.budget);
+  record.at("seed").get_to(config.search.seed);
+  record.at("episode_steps").get_to(config.episode_steps);
+  record.at("metrics_every").get_to(config.metrics_every);
+  config.checkpoint_every = record.value("checkpoint_every", 0L);
+  const json& algorithm_settings = record.at("algorithm_settings");
+  AlgorithmSettings& search = config.search;
+  algorithm_settings.at("population").get_to(search.population);
+  algorithm_settings.at("offspring_per_parent").get_to(search.offspring_per_parent);
+  algorithm_settings.at("sigma").get_to(search.sigma);
+  algorithm_settings.at("archive_additions").get_to(search.archive_additions);
+  algorithm_settings.at("novelty_k").get_to(search.novelty_k);
+  find_algorithm(config.algorithm).read(algorithm_settings, config.own);
+  task.read(record.at("task_settings"), config.own);
+}
+
+}  // namespace serene

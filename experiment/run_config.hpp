@@ -1,0 +1,52 @@
+#pragma once
+// Everything one run of a task binary is set to: what its command line
+// resolves to, or what serene_campaign fills in. config.json records it, and
+// a checkpoint holds the same record, from which --resume takes it back.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "algorithms/algorithm.hpp"
+#include "engine/plugin_settings.hpp"
+#include "experiment/rank_world.hpp"
+#include "experiment/task_binding.hpp"
+
+namespace serene {
+
+struct RunConfig {
+  std::string algorithm;
+  long budget = 500000;
+  int threads = 1;  // per rank
+  int ranks = 1;    // not a flag: the ranks the run's batches are spread over
+  std::string out;
+  bool overwrite = false;
+  bool quiet = false;
+  std::string eval;  // replay mode: the genomes to evaluate
+  int episode_steps = 0;
+  long metrics_every = 1000;
+  long checkpoint_every = 0;  // 0: no checkpoints
+  std::string resume;         // the run folder to continue
+  AlgorithmSettings search = settings_with_seed(1);
+  PluginSettings own;  // the task's and every algorithm's own settings
+};
+
+// The defaults of `task` launched in `world` (threads: the rank's share of its node's cores).
+RunConfig default_run_config(const TaskBinding& task, const RankWorld& world);
+
+// The command line: every flag, the task's and every algorithm's included,
+// bound to `config`, which must outlive `app`.
+void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task);
+
+// Throws std::invalid_argument naming the flag of the first bad setting.
+void check_run_config(const RunConfig& config);
+
+// config.json: the settings as resolved for the task's problem.
+nlohmann::json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem);
+// What a result depends on: config.json without the thread and rank counts.
+nlohmann::json result_settings(nlohmann::json config);
+// Sets `config`'s result settings (in place: options stay bound) to those
+// of a config.json record; throws nlohmann::json::exception on a record that
+// lacks one.
+void read_result_settings(const nlohmann::json& record, const TaskBinding& task, RunConfig& config);
+
+}  // namespace serene

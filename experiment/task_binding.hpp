@@ -1,0 +1,45 @@
+#pragma once
+// A task as the experiment harness sees it: its name and episode length, its
+// own flags, its part of config.json, and how to build its evaluator. Its
+// settings live in the run's PluginSettings, so a binding holds no state and
+// runs side by side (serene_campaign) never share any.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/evaluation.hpp"
+#include "engine/plugin_settings.hpp"
+#include "engine/reward_areas.hpp"
+
+namespace serene {
+
+// Settings the driver resolves for every task.
+struct TaskRuntime {
+  int threads = 1;
+  int episode_steps = 0;
+  std::uint64_t seed = 1;  // --seed, for tasks with random draws of their own
+};
+
+struct TaskBinding {
+  std::string name;  // "redarm": the binary is serene_<name>
+  int default_episode_steps = 0;
+  // Registers the task's own flags, bound to its settings in `own`.
+  std::function<void(CLI::App& app, PluginSettings& own)> add_options;
+  // The task's settings and constants, for config.json's "task_settings";
+  // `read` takes the settings back from there.
+  std::function<nlohmann::json(const PluginSettings& own)> describe;
+  std::function<void(const nlohmann::json& task_settings, PluginSettings& own)> read;
+  // Builds the evaluator; may throw std::invalid_argument on bad task flags.
+  std::function<std::unique_ptr<BatchEvaluator>(const TaskRuntime& runtime, const PluginSettings& own)> make_evaluator;
+};
+
+// A task's reward areas for config.json (plots draw them over the BD): each
+// [x, y, radius] in BD units, (world - centre) / scale for the centre and
+// (radius / scale) for the radius.
+nlohmann::json reward_areas_json(const std::vector<RewardArea>& areas, double centre = 0.0, double scale = 1.0);
+
+}  // namespace serene
