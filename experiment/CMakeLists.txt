@@ -7,12 +7,15 @@ add_library(serene_experiment STATIC
   evaluation_journal.cpp
   genome_file.cpp
   journal_evaluator.cpp
+  metrics_log.cpp
   output_dir.cpp
   progress.cpp
+  run_config.cpp
   run_files.cpp
+  run_metrics.cpp
   task_binary.cpp
 )
-target_link_libraries(serene_experiment PUBLIC serene_algorithms serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 # One run over several MPI ranks (SERENE_WITH_MPI); without MPI the world is
 # always this process alone.
 if(MPI_CXX_FOUND)
