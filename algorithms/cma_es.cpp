@@ -13,7 +13,8 @@ constexpr double kTolXUp = 1e4;           // relative to sigma0
 constexpr double kTolFun = 1e-12;
 constexpr double kMaxCondition = 1e14;
 
-double range_of(const std::deque<double>& values) {
+template <class Values>
+double range_of(const Values& values) {
   const auto [low, high] = std::minmax_element(values.begin(), values.end());
   return *high - *low;
 }
@@ -26,6 +27,7 @@ std::string to_string(CmaStop stop) {
     case CmaStop::tol_x: return "tol_x";
     case CmaStop::tol_x_up: return "tol_x_up";
     case CmaStop::tol_fun: return "tol_fun";
+    case CmaStop::flat_fitness: return "flat_fitness";
     case CmaStop::condition_cov: return "condition_cov";
     case CmaStop::no_effect_axis: return "no_effect_axis";
     case CmaStop::no_effect_coord: return "no_effect_coord";
@@ -37,8 +39,9 @@ int CmaEs::default_lambda(std::size_t dimension) {
   return 4 + static_cast<int>(std::floor(3 * std::log(static_cast<double>(dimension))));
 }
 
-CmaEs::CmaEs(const double* mean, std::size_t dimension, double sigma0, int lambda, double bound)
-    : lambda_(lambda), sigma0_(sigma0), sigma_(sigma0), bound_(bound) {
+CmaEs::CmaEs(const double* mean, std::size_t dimension, double sigma0, int lambda, double bound,
+             CmaFitnessStops fitness_stops)
+    : lambda_(lambda), sigma0_(sigma0), sigma_(sigma0), bound_(bound), fitness_stops_(fitness_stops) {
   if (dimension < 1) throw std::invalid_argument("CMA-ES needs a dimension of at least 1");
   if (lambda < 2) throw std::invalid_argument("CMA-ES needs a population of at least 2");
   if (!(sigma0 > 0) || !std::isfinite(sigma0)) throw std::invalid_argument("CMA-ES needs a positive, finite sigma0");
@@ -117,7 +120,7 @@ void CmaEs::tell(const std::vector<std::size_t>& ranking, const std::vector<doub
 
   best_history_.push_back(values[ranking[0]]);
   if (best_history_.size() > history_length_) best_history_.pop_front();
-  stop_ = check_stop(values);
+  stop_ = check_stop(ranking, values);
 }
 
 void CmaEs::decompose() {
@@ -138,15 +141,19 @@ double CmaEs::condition() const {
   return ratio * ratio;
 }
 
-CmaStop CmaEs::check_stop(const std::vector<double>& values) const {
+CmaStop CmaEs::check_stop(const std::vector<std::size_t>& ranking, const std::vector<double>& values) const {
   if (!(condition() <= kMaxCondition)) return CmaStop::condition_cov;
   const Eigen::VectorXd deviations = covariance_.diagonal().cwiseSqrt();
   if ((sigma_ * path_c_.cwiseAbs()).maxCoeff() < kTolX * sigma0_ && sigma_ * deviations.maxCoeff() < kTolX * sigma0_)
     return CmaStop::tol_x;
   if (sigma_ * scales_.maxCoeff() > kTolXUp * sigma0_) return CmaStop::tol_x_up;
-  if (best_history_.size() == history_length_ && range_of(best_history_) < kTolFun) {
-    const auto [low, high] = std::minmax_element(values.begin(), values.end());
-    if (*high - *low < kTolFun) return CmaStop::tol_fun;
+  if (fitness_stops_.tol_fun && best_history_.size() == history_length_ && range_of(best_history_) < kTolFun &&
+      range_of(values) < kTolFun)
+    return CmaStop::tol_fun;
+  if (fitness_stops_.flat_fitness) {
+    std::vector<double> selected(mu());
+    for (int i = 0; i < mu(); ++i) selected[i] = values[ranking[i]];
+    if (range_of(selected) < kTolFun) return CmaStop::flat_fitness;
   }
   const Eigen::Index axis = generation_ % mean_.size();
   if (mean_ == mean_ + 0.1 * sigma_ * scales_[axis] * axes_.col(axis)) return CmaStop::no_effect_axis;

@@ -16,18 +16,28 @@
 
 namespace serene {
 
-// CMA-ES's own stop conditions (the tutorial, appendix B.3).
+// CMA-ES's own stop conditions (the tutorial, appendix B.3), plus flat
+// fitness, the stop of Hansen's reference codes that CMA-ME's optimizing
+// emitter restarts on (docs/spec.md §4).
 enum class CmaStop {
   none,
   tol_x,            // every sigma * p_c_i and sigma * sqrt(C_ii) below 1e-12 sigma0
   tol_x_up,         // sigma * max(D) grew beyond 1e4 sigma0: sigma0 was far too small
   tol_fun,          // best values of the last 10 + ceil(30 n / lambda) generations, and all
                     // values of the last one, within a range below 1e-12
+  flat_fitness,     // the values of the mu best-ranked samples within a range below 1e-12
   condition_cov,    // condition number of C above 1e14
   no_effect_axis,   // adding 0.1 sigma along a principal axis leaves the mean unchanged
   no_effect_coord,  // adding 0.2 sigma sqrt(C_ii) to a coordinate leaves it unchanged
 };
 std::string to_string(CmaStop stop);
+
+// The stops that read the objective values; the others guard the numerics
+// and always apply.
+struct CmaFitnessStops {
+  bool tol_fun = true;
+  bool flat_fitness = false;
+};
 
 class CmaEs {
  public:
@@ -35,7 +45,7 @@ class CmaEs {
   // clipped to [-bound, bound] and CMA-ES learns from the clipped points,
   // the ones the caller evaluates.
   CmaEs(const double* mean, std::size_t dimension, double sigma0, int lambda,
-        double bound = std::numeric_limits<double>::infinity());
+        double bound = std::numeric_limits<double>::infinity(), CmaFitnessStops fitness_stops = {});
 
   // The tutorial's default population, 4 + floor(3 ln n).
   static int default_lambda(std::size_t dimension);
@@ -48,7 +58,7 @@ class CmaEs {
   void ask(Random& random, double* samples);
   // Updates from the last generation drawn. `ranking` lists at least mu of
   // its sample indices, best first; `values` holds every sample's objective
-  // (in sample order), read only by the tol_fun stop.
+  // (in sample order), read only by the tol_fun and flat_fitness stops.
   void tell(const std::vector<std::size_t>& ranking, const std::vector<double>& values);
 
   CmaStop stop() const { return stop_; }
@@ -60,10 +70,11 @@ class CmaEs {
 
  private:
   void decompose();
-  CmaStop check_stop(const std::vector<double>& values) const;
+  CmaStop check_stop(const std::vector<std::size_t>& ranking, const std::vector<double>& values) const;
 
   int lambda_;
   double sigma0_, sigma_, bound_;
+  CmaFitnessStops fitness_stops_;
   Eigen::VectorXd weights_;  // mu recombination weights, summing to 1
   double mu_eff_, c_sigma_, d_sigma_, c_c_, c_1_, c_mu_, chi_n_;
   Eigen::VectorXd mean_, path_sigma_, path_c_;

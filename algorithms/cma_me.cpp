@@ -12,7 +12,7 @@ CmaMe::CmaMe(const AlgorithmSettings& settings, std::size_t genome_size)
   const CmaMeSettings& cma_me = settings.cma_me;
   if (settings.map_elites.initial < 1) throw std::invalid_argument("CMA-ME needs at least 1 initial genome");
   if (cma_me.emitters < 1) throw std::invalid_argument("CMA-ME needs at least 1 emitter");
-  emitters_.assign(cma_me.emitters, OptimizingEmitter(genome_size, cma_me.population, cma_me.sigma0));
+  emitters_.assign(cma_me.emitters, OptimizingEmitter(genome_size, cma_me.population, cma_me.sigma0, cma_me.ranking));
 }
 
 void CmaMe::run(EvaluationBudget& budget) {

@@ -4,7 +4,7 @@
 // emitter draws its CMA-ES samples, all of them are evaluated as one batch
 // and inserted into the grid together, and each emitter learns from how its
 // own samples fared. An emitter restarts at a uniformly drawn elite when
-// none of its samples entered the grid, or when its CMA-ES stops.
+// its ranking's rule says so (CmaMeRanking).
 #include <map>
 #include <optional>
 #include <string>
@@ -27,8 +27,8 @@ class CmaMe : public Algorithm {
   std::vector<NamedValue> summary() const override;
 
   const GridArchive& grid() const;
-  // Emitter restarts by reason ("nothing_entered" or a CMA-ES stop); the
-  // first start of each emitter is not a restart.
+  // Emitter restarts by reason ("nothing_entered", "nothing_stored" or a
+  // CMA-ES stop); the first start of each emitter is not a restart.
   const std::map<std::string, long>& restarts() const { return restarts_; }
   long generations() const { return generations_; }
 

@@ -19,12 +19,19 @@ std::vector<Insertion> GridArchive::insert(const PolicySet& batch) {
   if (batch.genome_size() != cells_.genome_size())
     throw std::invalid_argument("grid archive: batch genome size differs from the archive's");
   std::vector<Insertion> result(batch.size(), Insertion::rejected);
+  std::vector<std::size_t> cells(batch.size());
   std::vector<std::size_t> touched;  // cells the batch reaches, in batch order
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    const std::size_t cell = grid_.cell_of(batch.bd(i));
+    const std::size_t cell = cells[i] = grid_.cell_of(batch.bd(i));
     long& best = batch_best_[cell];
     if (best < 0) touched.push_back(cell);
     if (best < 0 || batch.outcomes.reward[i] >= batch.outcomes.reward[best]) best = static_cast<long>(i);
+  }
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    const std::size_t cell = cells[i];
+    if (batch_best_[cell] != static_cast<long>(i) &&
+        (!occupied(cell) || batch.outcomes.reward[i] >= cells_.outcomes.reward[cell]))
+      result[i] = Insertion::outranked;
   }
   for (const std::size_t cell : touched) {
     const std::size_t i = static_cast<std::size_t>(batch_best_[cell]);

@@ -13,7 +13,9 @@ namespace serene {
 
 // What inserting a batch did with each of its policies.
 enum class Insertion : std::uint8_t {
-  rejected,      // lost to a better one of the batch, or to the incumbent
+  rejected,      // lost to the incumbent
+  outranked,     // would have entered alone, but a better one of the batch (or a later
+                 // equal one) took its cell
   replaced_tie,  // replaced an incumbent of equal reward
   improved,      // replaced an incumbent of lower reward
   new_cell,      // filled an empty cell

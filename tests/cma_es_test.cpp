@@ -104,6 +104,47 @@ TEST(CmaEs, AFlatObjectiveStopsByTolFunAfterItsHistory) {
   EXPECT_EQ(outcome.evaluations, 40 * 10);
 }
 
+// One generation of a CMA-ES with lambda = 6 (mu = 3) in 4 dimensions, told
+// `values` ranked as `ranking`; its stop.
+CmaStop stop_after_one(const std::vector<double>& values, const std::vector<std::size_t>& ranking,
+                       CmaFitnessStops stops) {
+  const std::vector<double> mean(4, 0.0);
+  CmaEs cma(mean.data(), 4, 0.5, 6, INFINITY, stops);
+  Random random(1);
+  std::vector<double> samples(6 * 4);
+  cma.ask(random, samples.data());
+  cma.tell(ranking, values);
+  return cma.stop();
+}
+
+TEST(CmaEs, FlatFitnessStopsWhenTheMuBestRankedValuesAreEqual) {
+  const CmaFitnessStops flat{true, true};
+  const std::vector<std::size_t> by_index = {0, 1, 2, 3, 4, 5};
+  // The first three ranked are equal, the others differ: flat.
+  EXPECT_EQ(stop_after_one({2, 2, 2, 1, 0, 5}, by_index, flat), CmaStop::flat_fitness);
+  EXPECT_EQ(stop_after_one({2, 2, 2 + 5e-13, 1, 0, 5}, by_index, flat), CmaStop::flat_fitness);
+  EXPECT_EQ(stop_after_one({2, 2, 2 + 2e-12, 1, 0, 5}, by_index, flat), CmaStop::none);
+  // It reads the caller's ranking: samples 3, 4, 5 first are not flat.
+  EXPECT_EQ(stop_after_one({2, 2, 2, 1, 0, 5}, {3, 4, 5, 0, 1, 2}, flat), CmaStop::none);
+  // Only when asked for: by default equal values stop only by tol_fun, after its history.
+  EXPECT_EQ(stop_after_one(std::vector<double>(6, 0.0), by_index, {}), CmaStop::none);
+}
+
+TEST(CmaEs, WithoutTolFunAFlatObjectiveRunsOn) {
+  // As AFlatObjectiveStopsByTolFunAfterItsHistory, with that stop off.
+  const std::vector<double> mean(10, 0.0);
+  CmaEs cma(mean.data(), 10, 0.5, 10, INFINITY, {false, false});
+  Random random(1);
+  std::vector<double> samples(10 * 10);
+  std::vector<std::size_t> ranking(10);
+  std::iota(ranking.begin(), ranking.end(), std::size_t{0});
+  for (int generation = 0; generation < 100; ++generation) {
+    cma.ask(random, samples.data());
+    cma.tell(ranking, std::vector<double>(10, 1.0));
+  }
+  EXPECT_EQ(cma.stop(), CmaStop::none);
+}
+
 TEST(CmaEs, ConvergenceBeyondTolFunStopsByTolX) {
   // The fourth root of the sphere ranks the samples as the sphere does (the
   // same run), but its values stay apart long after sigma has collapsed.

@@ -42,8 +42,9 @@ TEST(GridArchive, OnlyTheBatchsBestOfACellCompetesWithTheIncumbent) {
   const std::size_t a = 0, b = 2499, c = 1250;
   std::vector<Insertion> done = grid.insert(policies({{0.01, 0.01}, {0.015, 0.01}, {0.012, 0.018}, {0.99, 0.99}},
                                                      {0.2, 0.5, 0.5, 0.0}));
-  // Two of cell a tie on 0.5: the later one, as >= lets a newer policy win.
-  EXPECT_EQ(done, (std::vector<Insertion>{Insertion::rejected, Insertion::rejected, Insertion::new_cell,
+  // Two of cell a tie on 0.5: the later one, as >= lets a newer policy win;
+  // the other two would have filled the empty cell alone.
+  EXPECT_EQ(done, (std::vector<Insertion>{Insertion::outranked, Insertion::outranked, Insertion::new_cell,
                                           Insertion::new_cell}));
   EXPECT_EQ(grid.size(), 2u);
   EXPECT_TRUE(grid.occupied(a));
@@ -53,7 +54,7 @@ TEST(GridArchive, OnlyTheBatchsBestOfACellCompetesWithTheIncumbent) {
 
   done = grid.insert(policies({{0.99, 0.99}, {0.01, 0.01}, {0.5, 0.01}, {0.01, 0.011}}, {0.1, 0.5, 0.0, 0.4}, 10));
   // b: 0.1 > 0 improves; a: 0.5 ties the incumbent and replaces it, its
-  // batch rival 0.4 never competes; c is new.
+  // batch rival 0.4 never competes (and would lose to the incumbent); c is new.
   EXPECT_EQ(done, (std::vector<Insertion>{Insertion::improved, Insertion::replaced_tie, Insertion::new_cell,
                                           Insertion::rejected}));
   EXPECT_EQ(grid.cells().evaluation[a], 11);
@@ -70,6 +71,17 @@ TEST(GridArchive, OnlyTheBatchsBestOfACellCompetesWithTheIncumbent) {
   EXPECT_EQ(elites.evaluation, (std::vector<long>{11, 12, 10}));
   EXPECT_EQ(elites.outcomes.reward, (std::vector<double>{0.5, 0.0, 0.1}));
   EXPECT_EQ(elites.outcomes.bd[4], 0.99);
+}
+
+TEST(GridArchive, OutrankedPoliciesAreThoseThatWouldHaveEnteredAlone) {
+  GridArchive grid(unit_square());
+  grid.insert(policies({{0.01, 0.01}}, {0.5}));
+  // One cell, incumbent 0.5: 0.6 takes it; 0.55 and the tie 0.5 beat or
+  // equal the incumbent but not 0.6; 0.4 loses to the incumbent itself.
+  const std::vector<Insertion> done =
+      grid.insert(policies({{0.01, 0.01}, {0.01, 0.01}, {0.01, 0.01}, {0.01, 0.01}}, {0.55, 0.6, 0.4, 0.5}, 1));
+  EXPECT_EQ(done, (std::vector<Insertion>{Insertion::outranked, Insertion::improved, Insertion::rejected,
+                                          Insertion::outranked}));
 }
 
 TEST(GridArchive, BdsOutsideTheBoundsFallIntoTheEdgeCells) {
