@@ -61,8 +61,7 @@ double initial_emitter_sigma(const double* ancestor, long ancestor_evaluation,
   return sigma > 0 && std::isfinite(sigma) ? sigma : kFallbackEmitterSigma;
 }
 
-Emitter::Emitter(long id, const PolicySet& source, std::size_t row, double sigma, double ancestor_novelty,
-                 const EmitterSettings& settings)
+Emitter::Emitter(long id, const PolicySet& source, std::size_t row, double sigma, const EmitterSettings& settings)
     : settings_(settings),
       ancestor_row_(row),
       ancestor_(source.genome_size()),
@@ -81,7 +80,6 @@ Emitter::Emitter(long id, const PolicySet& source, std::size_t row, double sigma
   record_.ancestor_reward = ancestor_.outcomes.reward[0];
   record_.area = ancestor_.outcomes.area[0];
   record_.sigma = sigma;
-  record_.ancestor_novelty = ancestor_novelty;
   record_.best_reward = record_.ancestor_reward;
 }
 
@@ -90,7 +88,7 @@ long bootstrap_evaluations(const EmitterSettings& settings) {
          static_cast<long>(settings.bootstrap_generations - 1) * settings.offspring_per_member * settings.population;
 }
 
-void Emitter::bootstrap(Random& random, EvaluationBudget& budget) {
+void Emitter::bootstrap(Random& random, EvaluationBudget& budget, PolicySet& reward_archive) {
   expect(EmitterStage::candidate, "bootstrap");
   if (budget.remaining() < bootstrap_evaluations(settings_))
     throw std::logic_error("the budget left cannot hold an emitter's bootstrap");
@@ -99,11 +97,13 @@ void Emitter::bootstrap(Random& random, EvaluationBudget& budget) {
   for (int j = 0; j < settings_.population; ++j)
     mutate_genome(random, ancestor_.genomes.row(0), population_.genomes.row(j), genes, record_.sigma);
   budget.evaluate(population_);
+  archive_rewarded(population_, reward_archive);
   record_generation(population_);
   for (int g = 1; g < settings_.bootstrap_generations; ++g) {
     mutate_parents(random, population_.genomes, settings_.offspring_per_member,
                    population_.size() * settings_.offspring_per_member, record_.sigma, offspring_.genomes);
     budget.evaluate(offspring_);
+    archive_rewarded(offspring_, reward_archive);
     select_survivors();
   }
   record_.bootstrap_improvement = emitter_improvement(population_rewards_, 0, settings_.bootstrap_generations);
@@ -116,8 +116,9 @@ void Emitter::begin_phase() {
   phase_start_ = population_rewards_.size() - 1;
 }
 
-void Emitter::pick() {
+void Emitter::pick(double ancestor_novelty) {
   expect(EmitterStage::buffered, "be picked");
+  record_.ancestor_novelty = ancestor_novelty;
   record_.stage = EmitterStage::running;
 }
 
@@ -130,15 +131,15 @@ void Emitter::step(Random& random, EvaluationBudget& budget, PolicySet& reward_a
   mutate_parents(random, population_.genomes, settings_.offspring_per_member, count, record_.sigma,
                  offspring_.genomes);
   budget.evaluate(offspring_);
-  const double best_before = record_.best_reward;
-  for (std::size_t c = 0; c < count; ++c) {
-    if (offspring_.outcomes.reward[c] > best_before) reward_archive.append(offspring_, c);
+  archive_rewarded(offspring_, reward_archive);
+  for (std::size_t c = 0; c < count; ++c)
     if (novelty(offspring_.bd(c)) > record_.ancestor_novelty) offer_novelty_candidate(random, offspring_, c);
-  }
   select_survivors();
 }
 
-bool Emitter::stagnated() const { return has_stagnated(generation_rewards_, settings_.stagnation_window); }
+bool Emitter::stagnated() const {
+  return has_stagnated(member_rewards_, settings_.population, settings_.stagnation_window);
+}
 
 const PolicySet& Emitter::terminate() {
   expect(EmitterStage::running, "terminate");
@@ -148,7 +149,8 @@ const PolicySet& Emitter::terminate() {
 
 void Emitter::pause() {
   expect(EmitterStage::running, "pause");
-  record_.improvement = emitter_improvement(population_rewards_, phase_start_, settings_.bootstrap_generations);
+  const std::size_t baseline = settings_.improvement_baseline == ImprovementBaseline::birth ? 0 : phase_start_;
+  record_.improvement = emitter_improvement(population_rewards_, baseline, settings_.bootstrap_generations);
   record_.stage = EmitterStage::buffered;
 }
 
@@ -177,10 +179,16 @@ void Emitter::select_survivors() {
   record_generation(offspring_);
 }
 
+void Emitter::archive_rewarded(const PolicySet& evaluated, PolicySet& reward_archive) const {
+  for (std::size_t i = 0; i < evaluated.size(); ++i)
+    if (evaluated.outcomes.reward[i] > record_.best_reward) reward_archive.append(evaluated, i);
+}
+
 void Emitter::record_generation(const PolicySet& evaluated) {
   const auto& rewards = evaluated.outcomes.reward;
   const double best = *std::max_element(rewards.begin(), rewards.end());
-  generation_rewards_.push_back(best);
+  const auto& members = population_.outcomes.reward;
+  member_rewards_.insert(member_rewards_.end(), members.begin(), members.end());
   population_rewards_.push_back(mean_reward(population_));
   record_.best_reward = std::max(record_.best_reward, best);
   record_.evaluations += static_cast<long>(evaluated.size());

@@ -12,6 +12,7 @@
 
 #include "algorithms/evaluation_budget.hpp"
 #include "algorithms/policy_set.hpp"
+#include "algorithms/serene_settings.hpp"
 #include "engine/random.hpp"
 
 namespace serene {
@@ -24,6 +25,7 @@ struct EmitterSettings {
   int bootstrap_generations = 6;      // lambda, the initial population included
   std::size_t stagnation_window = 0;  // B
   int novelty_samples = 5;            // N_Q: archived on termination
+  ImprovementBaseline improvement_baseline = ImprovementBaseline::phase;
 };
 
 // The emitter log's row of one emitter.
@@ -34,7 +36,7 @@ struct EmitterRecord {
   double ancestor_reward = 0.0;
   int area = -1;
   double sigma = 0.0;
-  double ancestor_novelty = 0.0;
+  double ancestor_novelty = 0.0;  // eta_i at the latest pick; 0 if never picked
   double bootstrap_improvement = 0.0;
   double improvement = 0.0;  // the latest one
   long generations = 0;
@@ -60,18 +62,22 @@ double initial_emitter_sigma(const double* ancestor, long ancestor_evaluation,
 
 class Emitter {
  public:
-  // The ancestor theta_i is row `row` of `source`; `ancestor_novelty` is eta_i.
-  Emitter(long id, const PolicySet& source, std::size_t row, double sigma, double ancestor_novelty,
-          const EmitterSettings& settings);
+  // The ancestor theta_i is row `row` of `source`.
+  Emitter(long id, const PolicySet& source, std::size_t row, double sigma, const EmitterSettings& settings);
 
   // candidate -> buffered if the improvement over the lambda generations is
-  // > 0, else discarded. The budget must hold bootstrap_evaluations().
-  void bootstrap(Random& random, EvaluationBudget& budget);
+  // > 0, else discarded. The budget must hold bootstrap_evaluations(). Its
+  // policies join `reward_archive` as a step's children do (the released
+  // code; the paper is silent), the initial population included.
+  void bootstrap(Random& random, EvaluationBudget& budget, PolicySet& reward_archive);
 
   // At the start of an exploitation phase: a later improvement is taken
   // from the current generation on.
   void begin_phase();
-  void pick();  // buffered -> running
+  // buffered -> running, with eta_i the ancestor's novelty w.r.t. the NS
+  // reference set of this phase (the released code takes it at every pick;
+  // the paper does not say when).
+  void pick(double ancestor_novelty);
   // One generation (running): every member makes m children (cut to the
   // remaining budget), the best M_E of members and children by reward
   // survive. Children whose reward beats the best so far join
@@ -84,7 +90,8 @@ class Emitter {
   // novelty archive (all of them if fewer).
   const PolicySet& terminate();
   // running -> buffered when the chunk is spent; the improvement is taken
-  // again over the generations since begin_phase().
+  // again, from the generation of begin_phase() or from the emitter's first
+  // generations (settings' improvement_baseline).
   void pause();
 
   long id() const { return record_.id; }
@@ -101,6 +108,8 @@ class Emitter {
   // Survivor selection after the children are evaluated, and the generation's records.
   void select_survivors();
   void record_generation(const PolicySet& evaluated);
+  // The policies of `evaluated` whose reward beats the best so far join `reward_archive`.
+  void archive_rewarded(const PolicySet& evaluated, PolicySet& reward_archive) const;
   // Keeps a uniform sample of N_Q of all the candidates offered (reservoir
   // sampling): the same law as drawing N_Q at termination, in bounded memory.
   void offer_novelty_candidate(Random& random, const PolicySet& from, std::size_t i);
@@ -113,7 +122,7 @@ class Emitter {
   PolicySet offspring_;
   PolicySet novelty_sample_;
   std::vector<double> population_rewards_;  // mean reward of each generation's population
-  std::vector<double> generation_rewards_;  // best reward each generation evaluated
+  std::vector<double> member_rewards_;      // each generation's population rewards, M_E a generation
   std::size_t phase_start_ = 0;             // first generation of the current phase
 };
 

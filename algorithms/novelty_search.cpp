@@ -14,6 +14,7 @@ NoveltySearch::NoveltySearch(const AlgorithmSettings& settings, std::size_t geno
       random_(settings.seed),
       population_(genome_size),
       offspring_(genome_size),
+      parents_(genome_size),
       archive_(genome_size) {
   if (settings.population < 1 || settings.offspring_per_parent < 1 || settings.archive_additions < 0)
     throw std::invalid_argument("novelty search needs population >= 1, offspring >= 1, archive additions >= 0");
@@ -60,6 +61,7 @@ void NoveltySearch::step(EvaluationBudget& budget) {
 
   const std::size_t additions = std::min<std::size_t>(settings_.archive_additions, count);
   for (std::size_t pick : random_.choose(count, additions)) archive_.append(offspring_, pick);
+  parents_ = std::move(population_);
   population_ = std::move(next);
 }
 

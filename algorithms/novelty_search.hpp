@@ -32,6 +32,8 @@ class NoveltySearch : public Algorithm {
 
   const PolicySet& population() const { return population_; }
   const PolicySet& offspring() const { return offspring_; }
+  // The population offspring() were made from (empty before the first step).
+  const PolicySet& parents() const { return parents_; }
   const PolicySet& archive() const { return archive_; }
   // Novelty of each survivor at its selection.
   const std::vector<double>& population_novelty() const { return population_novelty_; }
@@ -47,6 +49,7 @@ class NoveltySearch : public Algorithm {
   Random random_;
   PolicySet population_;
   PolicySet offspring_;
+  PolicySet parents_;
   PolicySet archive_;
   std::vector<double> population_novelty_;
   const PolicySet* extra_reference_ = nullptr;

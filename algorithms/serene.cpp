@@ -22,6 +22,7 @@ EmitterSettings emitter_settings(const AlgorithmSettings& settings, std::size_t 
                                  ? serene.stagnation_window
                                  : stagnation_window(genome_size, serene.emitter_population);
   result.novelty_samples = settings.archive_additions;
+  result.improvement_baseline = serene.improvement_baseline;
   return result;
 }
 
@@ -57,40 +58,39 @@ void Serene::explore(EvaluationBudget& budget) {
   const long start = budget.used();
   if (!initialized_) {
     ns_.initialize(budget);
-    collect_rewarded(ns_.population());
+    collect_rewarded(ns_.population(), {&ns_.population()});
     initialized_ = true;
   }
   // Whole generations, as NS runs them: the last one may end past the chunk.
   while (budget.used() - start < settings_.serene.chunk && !budget.exhausted()) {
     ns_.step(budget);
-    collect_rewarded(ns_.offspring());
+    collect_rewarded(ns_.offspring(), {&ns_.parents(), &ns_.offspring()});
   }
   phases_.push_back({SerenePhase::exploration, start, budget.used() - start});
 }
 
-void Serene::collect_rewarded(const PolicySet& evaluated) {
+void Serene::collect_rewarded(const PolicySet& evaluated, const std::vector<const PolicySet*>& generation) {
+  const bool at_discovery = settings_.serene.emitter_sigma_at == EmitterSigmaAt::discovery;
   for (std::size_t i = 0; i < evaluated.size(); ++i)
     if (evaluated.outcomes.reward[i] > 0) {
-      candidates_.push_back(reward_archive_.size());
+      const double sigma =
+          at_discovery ? initial_emitter_sigma(evaluated.genomes.row(i), evaluated.evaluation[i], generation) : 0.0;
+      candidates_.push_back({reward_archive_.size(), sigma});
       reward_archive_.append(evaluated, i);
     }
 }
 
 void Serene::exploit(EvaluationBudget& budget) {
-  // Novelty against NS's reference set (population, offspring, novelty
-  // archive, reward archive last) as it stands when exploitation starts: one
-  // KD-tree for the whole phase.
-  ns_.gather_reference_bds(reference_bds_);
-  const NoveltyIndex reference(reference_bds_.data(), reference_bds_.size() / 2, settings_.novelty_k);
-  const std::size_t reward_offset = reference_bds_.size() / 2 - reward_archive_.size();
   for (Emitter& emitter : emitters_) emitter.begin_phase();
   const long chunk = settings_.serene.chunk;
-  const long spent = bootstrap(budget, chunk / 3, reference, reward_offset);
-  run_emitters(budget, chunk - spent, reference);
+  // The bootstraps' share: the first K/3 (the paper), or all but the last
+  // K/3 (the released code: it bootstraps while more than K/3 is left).
+  const long share = settings_.serene.bootstrap_rule == BootstrapRule::paper ? chunk / 3 : chunk - chunk / 3;
+  const long spent = bootstrap(budget, share);
+  run_emitters(budget, chunk - spent);
 }
 
-long Serene::bootstrap(EvaluationBudget& budget, long share, const NoveltyIndex& reference,
-                       std::size_t reward_offset) {
+long Serene::bootstrap(EvaluationBudget& budget, long share) {
   budget.enter_phase(static_cast<std::size_t>(SerenePhase::bootstrap));
   const long start = budget.used();
   // Candidates most novel w.r.t. the reward archive first (each one is a
@@ -98,7 +98,7 @@ long Serene::bootstrap(EvaluationBudget& budget, long share, const NoveltyIndex&
   std::vector<double> novelty(candidates_.size());
   if (!candidates_.empty()) {
     const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), settings_.novelty_k);
-    for (std::size_t c = 0; c < candidates_.size(); ++c) novelty[c] = rewarded.of_member(candidates_[c]);
+    for (std::size_t c = 0; c < candidates_.size(); ++c) novelty[c] = rewarded.of_member(candidates_[c].row);
   }
   std::vector<std::size_t> order(candidates_.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -110,19 +110,21 @@ long Serene::bootstrap(EvaluationBudget& budget, long share, const NoveltyIndex&
   const long cost = bootstrap_evaluations(emitter_settings_);
   for (std::size_t next = 0; next < order.size() && budget.used() - start < share && budget.remaining() >= cost;
        ++next) {
-    const std::size_t row = candidates_[order[next]];
-    const double sigma = initial_emitter_sigma(reward_archive_.genomes.row(row), reward_archive_.evaluation[row],
-                                               {&ns_.population(), &ns_.offspring()});
-    Emitter emitter(next_emitter_id_++, reward_archive_, row, sigma, reference.of_member(reward_offset + row),
-                    emitter_settings_);
+    const Candidate& candidate = candidates_[order[next]];
+    const std::size_t row = candidate.row;
+    const double sigma = settings_.serene.emitter_sigma_at == EmitterSigmaAt::discovery
+                             ? candidate.sigma
+                             : initial_emitter_sigma(reward_archive_.genomes.row(row), reward_archive_.evaluation[row],
+                                                     {&ns_.population(), &ns_.offspring()});
+    Emitter emitter(next_emitter_id_++, reward_archive_, row, sigma, emitter_settings_);
     used[order[next]] = true;
-    emitter.bootstrap(random, budget);
+    emitter.bootstrap(random, budget, reward_archive_);
     if (emitter.stage() == EmitterStage::buffered)
       emitters_.push_back(std::move(emitter));
     else
       finished_.push_back(emitter.record());
   }
-  std::vector<std::size_t> waiting;
+  std::vector<Candidate> waiting;
   for (std::size_t c = 0; c < candidates_.size(); ++c)
     if (!used[c]) waiting.push_back(candidates_[c]);
   candidates_ = std::move(waiting);
@@ -130,9 +132,15 @@ long Serene::bootstrap(EvaluationBudget& budget, long share, const NoveltyIndex&
   return budget.used() - start;
 }
 
-long Serene::run_emitters(EvaluationBudget& budget, long share, const NoveltyIndex& reference) {
+long Serene::run_emitters(EvaluationBudget& budget, long share) {
   budget.enter_phase(static_cast<std::size_t>(SerenePhase::emitter));
   const long start = budget.used();
+  // Novelty against NS's reference set (population, offspring, novelty
+  // archive, reward archive last) as it stands after the bootstraps, as in
+  // the released code: one KD-tree for the whole step.
+  ns_.gather_reference_bds(reference_bds_);
+  const NoveltyIndex reference(reference_bds_.data(), reference_bds_.size() / 2, settings_.novelty_k);
+  const std::size_t reward_offset = reference_bds_.size() / 2 - reward_archive_.size();
   const bool drop_nearest = settings_.serene.novelty_exclusion == NoveltyExclusion::nearest;
   const std::function<double(const double*)> novelty = [&](const double* bd) {
     return drop_nearest ? reference.of_point_dropping_nearest(bd) : reference.of_point(bd);
@@ -141,7 +149,7 @@ long Serene::run_emitters(EvaluationBudget& budget, long share, const NoveltyInd
   while (budget.used() - start < share && !budget.exhausted() && !emitters_.empty()) {
     const std::size_t picked = pick_emitter();
     Emitter& emitter = emitters_[picked];
-    emitter.pick();
+    emitter.pick(reference.of_member(reward_offset + emitter.ancestor_row()));
     for (;;) {
       emitter.step(random, budget, reward_archive_, novelty);
       if (emitter.stagnated()) {

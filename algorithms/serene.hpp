@@ -51,22 +51,29 @@ class Serene : public Algorithm {
   void explore(EvaluationBudget& budget);
   void exploit(EvaluationBudget& budget);
   // Both return the evaluations they spent.
-  long bootstrap(EvaluationBudget& budget, long share, const NoveltyIndex& reference, std::size_t reward_offset);
-  long run_emitters(EvaluationBudget& budget, long share, const NoveltyIndex& reference);
+  long bootstrap(EvaluationBudget& budget, long share);
+  long run_emitters(EvaluationBudget& budget, long share);
   std::size_t pick_emitter();
-  // Rewarded policies of an exploration batch: the reward archive and the candidates.
-  void collect_rewarded(const PolicySet& evaluated);
+  // Rewarded policies of an exploration batch: the reward archive and the
+  // candidates. `generation`: the NS policies that sigma_i is measured
+  // against when taken at discovery.
+  void collect_rewarded(const PolicySet& evaluated, const std::vector<const PolicySet*>& generation);
   void finish_emitter(std::size_t index);
 
   AlgorithmSettings settings_;
   EmitterSettings emitter_settings_;
   NoveltySearch ns_;
   PolicySet reward_archive_;
-  std::vector<std::size_t> candidates_;  // rows of the reward archive, in the order they were met
+  // A rewarded policy met by NS, waiting to start an emitter.
+  struct Candidate {
+    std::size_t row;  // in the reward archive
+    double sigma;     // sigma_i, if taken at discovery
+  };
+  std::vector<Candidate> candidates_;    // in the order they were met
   std::vector<Emitter> emitters_;        // the emitter buffer
   std::vector<EmitterRecord> finished_;  // discarded or terminated emitters
   std::vector<PhaseRecord> phases_;
-  std::vector<double> reference_bds_;    // NS's reference set, frozen for one exploitation phase
+  std::vector<double> reference_bds_;    // NS's reference set, frozen for one emitter step
   long next_emitter_id_ = 0;
   int reward_areas_ = 0;
   bool initialized_ = false;

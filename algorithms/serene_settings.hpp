@@ -10,12 +10,31 @@ namespace serene {
 // neighbour of every query. For members both rules agree.
 enum class NoveltyExclusion { identity, nearest };
 
+// Against which NS generation an emitter's sigma_i is measured (docs/spec.md
+// §4): the one whose evaluation met its ancestor (the released code; the
+// paper's formula names that generation's population and offspring), or the
+// population and offspring of NS when the candidate is bootstrapped.
+enum class EmitterSigmaAt { discovery, bootstrap };
+
+// How many bootstraps an exploitation chunk of K runs (docs/spec.md §4):
+// while less than K/3 has been spent on them (the paper), or while more than
+// K/3 of the chunk is left (the released code).
+enum class BootstrapRule { paper, released };
+
+// What an emitter's improvement is measured from when its chunk ends while it
+// runs (docs/spec.md §4): the generation it had when the exploitation phase
+// began (the paper), or its first lambda/2 generations (the released code).
+enum class ImprovementBaseline { phase, birth };
+
 struct SereneSettings {
   long chunk = 1000;                 // K: evaluations of one phase
   int emitter_population = 6;        // M_E
   int bootstrap_generations = 6;     // lambda, the initial population included
   std::size_t stagnation_window = 0; // B in generations; 0: 120 + 20 n / M_E
   NoveltyExclusion novelty_exclusion = NoveltyExclusion::identity;
+  EmitterSigmaAt emitter_sigma_at = EmitterSigmaAt::discovery;
+  BootstrapRule bootstrap_rule = BootstrapRule::paper;
+  ImprovementBaseline improvement_baseline = ImprovementBaseline::phase;
 };
 
 }  // namespace serene

@@ -37,10 +37,11 @@ TEST(Emitter, BootstrapRunsLambdaGenerationsOf66EvaluationsAndPromotes) {
   EvaluationBudget budget(task, 10000);
   const PolicySet ancestor = ancestor_at(0.8, budget);  // reward about 0.06
   ASSERT_GT(ancestor.outcomes.reward[0], 0.0);
-  Emitter emitter(3, ancestor, 0, 0.3, 0.01, small_settings());
+  Emitter emitter(3, ancestor, 0, 0.3, small_settings());
   EXPECT_EQ(bootstrap_evaluations(small_settings()), 66);
   Random random(1);
-  emitter.bootstrap(random, budget);
+  PolicySet reward_archive(kGenes);
+  emitter.bootstrap(random, budget, reward_archive);
   EXPECT_EQ(budget.used(), 1 + 66);
   EXPECT_EQ(emitter.record().evaluations, 66);
   EXPECT_EQ(emitter.record().generations, 6);
@@ -56,23 +57,26 @@ TEST(Emitter, NoImprovementIsDiscardedAndCannotRun) {
   ToyTask task = wide_reward_task();
   EvaluationBudget budget(task, 10000);
   const PolicySet ancestor = ancestor_at(3.0, budget);  // far outside the area: every reward is 0
-  Emitter emitter(0, ancestor, 0, 0.01, 0.0, small_settings());
+  Emitter emitter(0, ancestor, 0, 0.01, small_settings());
   Random random(2);
-  emitter.bootstrap(random, budget);
+  PolicySet reward_archive(kGenes);
+  emitter.bootstrap(random, budget, reward_archive);
   EXPECT_EQ(emitter.record().bootstrap_improvement, 0.0);
   EXPECT_EQ(emitter.stage(), EmitterStage::discarded);
   EXPECT_EQ(emitter_ending(emitter.stage()), "discarded_at_bootstrap");
-  EXPECT_THROW(emitter.pick(), std::logic_error);
-  EXPECT_THROW(emitter.bootstrap(random, budget), std::logic_error);
+  EXPECT_THROW(emitter.pick(0.0), std::logic_error);
+  EXPECT_THROW(emitter.bootstrap(random, budget, reward_archive), std::logic_error);
+  EXPECT_EQ(reward_archive.size(), 0u);
 }
 
 TEST(Emitter, BootstrapNeedsItsWholeBudget) {
   ToyTask task = wide_reward_task();
   EvaluationBudget budget(task, 66);
   const PolicySet ancestor = ancestor_at(0.8, budget);
-  Emitter emitter(0, ancestor, 0, 0.3, 0.0, small_settings());
+  Emitter emitter(0, ancestor, 0, 0.3, small_settings());
   Random random(3);
-  EXPECT_THROW(emitter.bootstrap(random, budget), std::logic_error);
+  PolicySet reward_archive(kGenes);
+  EXPECT_THROW(emitter.bootstrap(random, budget, reward_archive), std::logic_error);
   EXPECT_EQ(budget.used(), 1);
 }
 
@@ -81,13 +85,14 @@ TEST(Emitter, StepKeepsTheBestAndFeedsTheArchives) {
   EvaluationBudget budget(task, 100000);
   const PolicySet ancestor = ancestor_at(0.8, budget);
   const double eta = 0.6;
-  Emitter emitter(0, ancestor, 0, 0.3, eta, small_settings());
+  Emitter emitter(0, ancestor, 0, 0.3, small_settings());
   Random random(4);
-  emitter.bootstrap(random, budget);
-  ASSERT_EQ(emitter.stage(), EmitterStage::buffered);
   PolicySet reward_archive(kGenes);
+  emitter.bootstrap(random, budget, reward_archive);
+  ASSERT_EQ(emitter.stage(), EmitterStage::buffered);
   EXPECT_THROW(emitter.step(random, budget, reward_archive, {}), std::logic_error);  // not picked yet
-  emitter.pick();
+  emitter.pick(eta);
+  EXPECT_EQ(emitter.record().ancestor_novelty, eta);
 
   const auto novelty = [](const double* bd) { return bd[0]; };  // "novel" = far to the right
   long more_novel = 0;
@@ -122,7 +127,7 @@ TEST(Emitter, StepKeepsTheBestAndFeedsTheArchives) {
   emitter.pause();
   EXPECT_EQ(emitter.stage(), EmitterStage::buffered);
   EXPECT_THROW(emitter.terminate(), std::logic_error);
-  emitter.pick();
+  emitter.pick(eta);
   // N_Q = 5 of the candidates, each more novel than the ancestor.
   const PolicySet& samples = emitter.terminate();
   EXPECT_EQ(static_cast<long>(samples.size()), std::min<long>(5, more_novel));
@@ -140,12 +145,12 @@ TEST(Emitter, NoveltySampleIsUniformOverTheCandidates) {
   for (int run = 0; run < 40; ++run) {
     EvaluationBudget budget(task, 100000);
     const PolicySet ancestor = ancestor_at(0.8, budget);
-    Emitter emitter(0, ancestor, 0, 0.3, 0.0, small_settings());
+    Emitter emitter(0, ancestor, 0, 0.3, small_settings());
     Random random(100 + run);
-    emitter.bootstrap(random, budget);
-    if (emitter.stage() != EmitterStage::buffered) continue;
-    emitter.pick();
     PolicySet rewards(kGenes);
+    emitter.bootstrap(random, budget, rewards);
+    if (emitter.stage() != EmitterStage::buffered) continue;
+    emitter.pick(0.0);
     long first = -1, last = -1;
     for (int generation = 0; generation < 50; ++generation) {
       const long next = budget.used();

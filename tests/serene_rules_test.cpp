@@ -3,6 +3,7 @@
 // and the budget's phase counts.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "algorithms/emitter.hpp"
@@ -50,17 +51,17 @@ std::vector<double> rising(std::size_t window, std::size_t older = 0, double old
 TEST(Stagnation, JudgedOnlyOnceMoreThanTheWindowRan) {
   const std::size_t window = 120;
   const std::vector<double> flat(window, 0.5);
-  EXPECT_FALSE(has_stagnated(flat, window));  // exactly B generations: not yet
-  EXPECT_TRUE(has_stagnated(std::vector<double>(window + 1, 0.5), window));
-  EXPECT_FALSE(has_stagnated({}, window));
-  EXPECT_THROW(has_stagnated(flat, 39), std::invalid_argument);
+  EXPECT_FALSE(has_stagnated(flat, 1, window));  // exactly B generations: not yet
+  EXPECT_TRUE(has_stagnated(std::vector<double>(window + 1, 0.5), 1, window));
+  EXPECT_FALSE(has_stagnated({}, 1, window));
+  EXPECT_THROW(has_stagnated(flat, 1, 39), std::invalid_argument);
 }
 
 TEST(Stagnation, RisingRewardsGoOn) {
-  EXPECT_FALSE(has_stagnated(rising(121), 120));
+  EXPECT_FALSE(has_stagnated(rising(121), 1, 120));
   // Only the last B generations count: an old, higher reward is forgotten.
-  EXPECT_FALSE(has_stagnated(rising(120, 1, 10.0), 120));
-  EXPECT_TRUE(has_stagnated(rising(119, 2, 10.0), 120));  // now it is inside the window
+  EXPECT_FALSE(has_stagnated(rising(120, 1, 10.0), 1, 120));
+  EXPECT_TRUE(has_stagnated(rising(119, 2, 10.0), 1, 120));  // now it is inside the window
 }
 
 TEST(Stagnation, EitherTheMaxOrTheMedianNotImprovingStops) {
@@ -74,15 +75,15 @@ TEST(Stagnation, EitherTheMaxOrTheMedianNotImprovingStops) {
     return rewards;
   };
   // Both improve: go on.
-  EXPECT_FALSE(has_stagnated(history(0.5, 0.6, 0.7, 0.8), window));
+  EXPECT_FALSE(has_stagnated(history(0.5, 0.6, 0.7, 0.8), 1, window));
   // The max improves, the median falls: stop.
-  EXPECT_TRUE(has_stagnated(history(0.5, 0.5, 0.4, 0.9), window));
+  EXPECT_TRUE(has_stagnated(history(0.5, 0.5, 0.4, 0.9), 1, window));
   // The median improves, the max does not: stop.
-  EXPECT_TRUE(has_stagnated(history(0.1, 1.0, 0.9, 0.9), window));
+  EXPECT_TRUE(has_stagnated(history(0.1, 1.0, 0.9, 0.9), 1, window));
   // Ties stop ("not better"); the smallest improvement of both goes on.
-  EXPECT_TRUE(has_stagnated(history(0.5, 0.8, 0.5, 0.9), window));
-  EXPECT_TRUE(has_stagnated(history(0.5, 0.8, 0.6, 0.8), window));
-  EXPECT_FALSE(has_stagnated(history(0.5, 0.8, std::nextafter(0.5, 1.0), std::nextafter(0.8, 1.0)), window));
+  EXPECT_TRUE(has_stagnated(history(0.5, 0.8, 0.5, 0.9), 1, window));
+  EXPECT_TRUE(has_stagnated(history(0.5, 0.8, 0.6, 0.8), 1, window));
+  EXPECT_FALSE(has_stagnated(history(0.5, 0.8, std::nextafter(0.5, 1.0), std::nextafter(0.8, 1.0)), 1, window));
 }
 
 TEST(Stagnation, MedianOfTwentyIsTheMeanOfTheMiddlePair) {
@@ -92,9 +93,34 @@ TEST(Stagnation, MedianOfTwentyIsTheMeanOfTheMiddlePair) {
   for (std::size_t g = 0; g < 20; ++g) rewards[1 + g] = static_cast<double>(g);
   for (std::size_t g = 0; g < 20; ++g) rewards[21 + g] = g < 10 ? 9.0 : 10.0;
   rewards[40] = 100.0;
-  EXPECT_TRUE(has_stagnated(rewards, 40));
+  EXPECT_TRUE(has_stagnated(rewards, 1, 40));
   rewards[21] = 11.0;  // now nine 9s: median (10 + 10) / 2 = 10 > 9.5
-  EXPECT_FALSE(has_stagnated(rewards, 40));
+  EXPECT_FALSE(has_stagnated(rewards, 1, 40));
+}
+
+TEST(Stagnation, PoolsTheRewardsOfEveryMemberOfTheEndGenerations) {
+  // Two members a generation and a window of 50: generation 0 falls outside,
+  // 1-20 and 31-50 are its ends, 21-30 (rewards 9, never compared) between.
+  auto history = [](std::array<double, 2> first, std::array<double, 2> last) {
+    std::vector<double> rewards = {100.0, 100.0};
+    for (int g = 1; g <= 50; ++g) {
+      const std::array<double, 2> members = g <= 20 ? first : g <= 30 ? std::array<double, 2>{9.0, 9.0} : last;
+      rewards.insert(rewards.end(), members.begin(), members.end());
+    }
+    return rewards;
+  };
+  // The max rises 1 -> 1.5 but the median of the 40 rewards falls
+  // (0.8 + 1) / 2 = 0.9 -> (0.1 + 1.5) / 2 = 0.8: stop, though each
+  // generation's best rose.
+  EXPECT_TRUE(has_stagnated(history({1.0, 0.8}, {1.5, 0.1}), 2, 50));
+  // The median rises to (0.4 + 1.5) / 2 = 0.95 too: go on.
+  EXPECT_FALSE(has_stagnated(history({1.0, 0.8}, {1.5, 0.4}), 2, 50));
+  // The max ties: stop.
+  EXPECT_TRUE(has_stagnated(history({1.0, 0.8}, {1.0, 0.95}), 2, 50));
+  // Exactly 50 generations: not judged yet.
+  const std::vector<double> full = history({1.0, 0.8}, {1.5, 0.1});
+  EXPECT_FALSE(has_stagnated(std::vector<double>(full.begin() + 2, full.end()), 2, 50));
+  EXPECT_THROW(has_stagnated({1.0, 2.0, 3.0}, 2, 50), std::invalid_argument);
 }
 
 TEST(Improvement, LastHalfMinusFirstHalfOfTheBootstrap) {
