@@ -29,7 +29,8 @@ TEST_F(RedarmBaselines, HelpNamesTheAlgorithmsAndTheirFlags) {
   const Result result = run("--help");
   EXPECT_EQ(result.exit_code, 0);
   EXPECT_NE(result.out.find("ns|rnd|serene|nsga2|me|cmame"), std::string::npos) << result.out;
-  for (const char* flag : {"--me-initial", "--me-batch", "--cmame-emitters", "--cmame-population", "--cmame-sigma0"})
+  for (const char* flag : {"--me-initial", "--me-batch", "--cmame-emitters", "--cmame-population", "--cmame-sigma0",
+                           "--cmame-ranking"})
     EXPECT_NE(result.out.find(flag), std::string::npos) << flag;
 }
 
@@ -62,13 +63,14 @@ TEST_F(RedarmBaselines, ConfigHoldsTheirSettings) {
   EXPECT_EQ(config["algorithm_settings"]["map_elites"],
             nlohmann::json({{"grid_cells_per_axis", 50}, {"initial", 50}, {"batch", 25}}));
   const auto cmame = dir_ / "cmame";
-  ASSERT_EQ(run("--algo cmame --budget 300 --cmame-emitters 3 --cmame-population 10 --cmame-sigma0 0.25 --out " +
+  ASSERT_EQ(run("--algo cmame --budget 300 --cmame-emitters 3 --cmame-population 10 --cmame-sigma0 0.25 "
+                "--cmame-ranking entered-first --out " +
                 cmame.string())
                 .exit_code,
             0);
   config = nlohmann::json::parse(slurp(cmame / "config.json"));
   EXPECT_EQ(config["algorithm_settings"]["cma_me"],
-            nlohmann::json({{"emitters", 3}, {"population", 10}, {"sigma0", 0.25}}));
+            nlohmann::json({{"emitters", 3}, {"population", 10}, {"sigma0", 0.25}, {"ranking", "entered-first"}}));
   EXPECT_EQ(config["algorithm_settings"]["map_elites"],
             nlohmann::json({{"grid_cells_per_axis", 50}, {"initial", 100}}));
   const auto summary = nlohmann::json::parse(slurp(cmame / "summary.json"));
@@ -93,6 +95,7 @@ TEST_F(RedarmBaselines, BadValuesAreOneLineErrors) {
   expect_error("--algo cmame --cmame-emitters 0 --budget 10" + out, "--cmame-emitters");
   expect_error("--algo cmame --cmame-population 1 --budget 10" + out, "--cmame-population");
   expect_error("--algo cmame --cmame-sigma0 -1 --budget 10" + out, "--cmame-sigma0");
+  expect_error("--algo cmame --cmame-ranking best --budget 10" + out, "--cmame-ranking");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
 }
 

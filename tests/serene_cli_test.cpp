@@ -78,10 +78,12 @@ TEST_F(SereneBinary, FlagsAreDocumentedAndChecked) {
   ASSERT_EQ(run_redarm("--help", dir_), 0);
   const std::string help = read_text(dir_ / "stdout.txt");
   for (const char* flag : {"serene", "--chunk-size", "--emitter-pop-size", "--bootstrap-generations",
-                           "--stagnation-window", "--novelty-exclusion"})
+                           "--stagnation-window", "--novelty-exclusion", "--emitter-sigma-at", "--bootstrap-rule",
+                           "--improvement-baseline"})
     EXPECT_NE(help.find(flag), std::string::npos) << flag;
   for (const char* bad : {"--chunk-size 2", "--emitter-pop-size 0", "--bootstrap-generations 1",
-                          "--stagnation-window 39", "--novelty-exclusion closest"}) {
+                          "--stagnation-window 39", "--novelty-exclusion closest", "--emitter-sigma-at later",
+                          "--bootstrap-rule both", "--improvement-baseline never"}) {
     EXPECT_EQ(run_redarm(std::string("--algo serene --budget 100 ") + bad + " --out " + (dir_ / "bad").string(), dir_), 2)
         << bad;
     const std::string error = read_text(dir_ / "stderr.txt");

@@ -1,9 +1,18 @@
 #include <cmath>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/named_values.hpp"
 #include "algorithms/cma_me.hpp"
 
 namespace serene {
+
+namespace {
+
+const NamedValues<CmaMeRanking> kRankings = {{"fontaine", CmaMeRanking::fontaine},
+                                             {"released", CmaMeRanking::released},
+                                             {"entered-first", CmaMeRanking::entered_first}};
+
+}  // namespace
 
 // Its own settings are CmaMeSettings; it seeds its grid as MAP-Elites does,
 // with MapElitesSettings::initial (--me-initial, registered by ME's binding).
@@ -17,6 +26,10 @@ AlgorithmBinding cma_me_binding() {
         ->capture_default_str();
     app.add_option("--cmame-sigma0", cma_me.sigma0, "CMA-ME: CMA-ES step size at each emitter (re)start")
         ->capture_default_str();
+    add_named_option(app, "--cmame-ranking", cma_me.ranking, kRankings,
+                     "CMA-ME: how an emitter ranks its samples and restarts; fontaine: by reward, on CMA-ES's stops "
+                     "(the paper's optimizing emitter), released: by reward, when none would be stored, "
+                     "entered-first: samples that entered the grid first");
   };
   binding.check = [](const PluginSettings& own) {
     const CmaMeSettings cma_me = own.value<CmaMeSettings>();
@@ -30,7 +43,10 @@ AlgorithmBinding cma_me_binding() {
     algorithm_settings["map_elites"] = {{"grid_cells_per_axis", kGridCells},
                                         {"initial", own.value<MapElitesSettings>().initial}};
     algorithm_settings["cma_me"] = {
-        {"emitters", cma_me.emitters}, {"population", cma_me.population}, {"sigma0", cma_me.sigma0}};
+        {"emitters", cma_me.emitters},
+        {"population", cma_me.population},
+        {"sigma0", cma_me.sigma0},
+        {"ranking", name_of(kRankings, cma_me.ranking)}};
   };
   binding.read = [](const nlohmann::json& algorithm_settings, PluginSettings& own) {
     algorithm_settings.at("map_elites").at("initial").get_to(own.get<MapElitesSettings>().initial);
@@ -39,6 +55,7 @@ AlgorithmBinding cma_me_binding() {
     stored.at("emitters").get_to(cma_me.emitters);
     stored.at("population").get_to(cma_me.population);
     stored.at("sigma0").get_to(cma_me.sigma0);
+    cma_me.ranking = value_named(kRankings, stored.at("ranking"), "ranking");
   };
   binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
     return std::unique_ptr<Algorithm>(

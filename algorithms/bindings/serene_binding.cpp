@@ -1,4 +1,5 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/named_values.hpp"
 #include "algorithms/serene.hpp"
 #include "algorithms/stagnation.hpp"
 
@@ -6,10 +7,14 @@ namespace serene {
 
 namespace {
 
-const char* exclusion_name(NoveltyExclusion rule) { return rule == NoveltyExclusion::nearest ? "nearest" : "identity"; }
-NoveltyExclusion exclusion_named(const std::string& name) {
-  return name == "nearest" ? NoveltyExclusion::nearest : NoveltyExclusion::identity;
-}
+const NamedValues<NoveltyExclusion> kExclusions = {{"identity", NoveltyExclusion::identity},
+                                                   {"nearest", NoveltyExclusion::nearest}};
+const NamedValues<EmitterSigmaAt> kSigmaAt = {{"discovery", EmitterSigmaAt::discovery},
+                                              {"bootstrap", EmitterSigmaAt::bootstrap}};
+const NamedValues<BootstrapRule> kBootstrapRules = {{"paper", BootstrapRule::paper},
+                                                    {"released", BootstrapRule::released}};
+const NamedValues<ImprovementBaseline> kBaselines = {{"phase", ImprovementBaseline::phase},
+                                                     {"birth", ImprovementBaseline::birth}};
 
 }  // namespace
 
@@ -28,12 +33,20 @@ AlgorithmBinding serene_binding() {
     app.add_option("--stagnation-window", serene.stagnation_window,
                    "SERENE: generations B of an emitter's stagnation window; 0: 120 + 20 n / M_E (n: genome size)")
         ->capture_default_str();
-    app.add_option_function<std::string>(
-           "--novelty-exclusion", [&serene](const std::string& name) { serene.novelty_exclusion = exclusion_named(name); },
-           "SERENE: novelty of a point outside the reference set; identity: all its neighbours count (SPEC), "
-           "nearest: the nearest one is dropped (the released code)")
-        ->check(CLI::IsMember({"identity", "nearest"}))
-        ->default_str(exclusion_name(serene.novelty_exclusion));
+    add_named_option(app, "--novelty-exclusion", serene.novelty_exclusion, kExclusions,
+                     "SERENE: novelty of a point outside the reference set; identity: all its neighbours count "
+                     "(docs/spec.md §3), nearest: the nearest one is dropped (the released code)");
+    add_named_option(app, "--emitter-sigma-at", serene.emitter_sigma_at, kSigmaAt,
+                     "SERENE: the NS generation an emitter's sigma_i is measured against; discovery: the one that "
+                     "found its ancestor (the paper's formula, the released code), bootstrap: NS's when it is "
+                     "bootstrapped");
+    add_named_option(app, "--bootstrap-rule", serene.bootstrap_rule, kBootstrapRules,
+                     "SERENE: bootstraps of a chunk; paper: while less than K/3 is spent on them, released: while "
+                     "more than K/3 of the chunk is left");
+    add_named_option(app, "--improvement-baseline", serene.improvement_baseline, kBaselines,
+                     "SERENE: what an emitter's improvement is measured from; phase: its generation when the "
+                     "exploitation phase began (the paper), birth: its first lambda/2 generations (the released "
+                     "code)");
   };
   binding.check = [](const PluginSettings& own) {
     const SereneSettings serene = own.value<SereneSettings>();
@@ -54,7 +67,10 @@ AlgorithmBinding serene_binding() {
         {"stagnation_window", serene.stagnation_window > 0
                                   ? serene.stagnation_window
                                   : stagnation_window(problem.genome_size, serene.emitter_population)},
-        {"novelty_exclusion", exclusion_name(serene.novelty_exclusion)}};
+        {"novelty_exclusion", name_of(kExclusions, serene.novelty_exclusion)},
+        {"emitter_sigma_at", name_of(kSigmaAt, serene.emitter_sigma_at)},
+        {"bootstrap_rule", name_of(kBootstrapRules, serene.bootstrap_rule)},
+        {"improvement_baseline", name_of(kBaselines, serene.improvement_baseline)}};
   };
   binding.read = [](const nlohmann::json& algorithm_settings, PluginSettings& own) {
     const nlohmann::json& stored = algorithm_settings.at("serene");
@@ -63,7 +79,11 @@ AlgorithmBinding serene_binding() {
     stored.at("emitter_population").get_to(serene.emitter_population);
     stored.at("bootstrap_generations").get_to(serene.bootstrap_generations);
     stored.at("stagnation_window").get_to(serene.stagnation_window);  // resolved: the same window
-    serene.novelty_exclusion = exclusion_named(stored.at("novelty_exclusion").get<std::string>());
+    serene.novelty_exclusion = value_named(kExclusions, stored.at("novelty_exclusion"), "novelty_exclusion");
+    serene.emitter_sigma_at = value_named(kSigmaAt, stored.at("emitter_sigma_at"), "emitter_sigma_at");
+    serene.bootstrap_rule = value_named(kBootstrapRules, stored.at("bootstrap_rule"), "bootstrap_rule");
+    serene.improvement_baseline =
+        value_named(kBaselines, stored.at("improvement_baseline"), "improvement_baseline");
   };
   binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
     return std::unique_ptr<Algorithm>(new Serene(shared, own.value<SereneSettings>(), genome_size));
