@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Bit-exact agreement with the original simulators (SPEC §1): -O2, no FP
+# Bit-exact agreement with the original simulators (docs/spec.md §1): -O2, no FP
 # contraction, no fast-math, no -march=native.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 # GCC 12's SLP vectorizer drops float roundings such as

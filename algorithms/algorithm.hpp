@@ -12,7 +12,7 @@
 
 namespace serene {
 
-// The settings of SPEC §4 that several algorithms share; each algorithm's
+// The settings of docs/spec.md §4 that several algorithms share; each algorithm's
 // own settings go to its constructor.
 struct AlgorithmSettings {
   std::uint64_t seed = 0;

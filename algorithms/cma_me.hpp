@@ -1,5 +1,5 @@
 #pragma once
-// CMA-ME (Fontaine et al. 2020; SPEC §4) with optimizing emitters: the
+// CMA-ME (Fontaine et al. 2020; docs/spec.md §4) with optimizing emitters: the
 // MAP-Elites grid is seeded with random genomes, then every generation each
 // emitter draws its CMA-ES samples, all of them are evaluated as one batch
 // and inserted into the grid together, and each emitter learns from how its

@@ -1,5 +1,5 @@
 #pragma once
-// One SERENE emitter (paper §4, SPEC §4): an elitist (M_E + m M_E)
+// One SERENE emitter (paper §4, docs/spec.md §4): an elitist (M_E + m M_E)
 // evolutionary algorithm on reward, started around a rewarded policy that NS
 // met. Its life cycle is explicit: created from a candidate, bootstrapped for
 // lambda generations, then kept in the emitter buffer (improvement > 0) or

@@ -1,5 +1,5 @@
 #pragma once
-// Sampling and mutation of genomes; every gene stays in [-5, 5] (SPEC §1).
+// Sampling and mutation of genomes; every gene stays in [-5, 5] (docs/spec.md §1).
 #include <cstddef>
 
 #include "engine/genome_matrix.hpp"

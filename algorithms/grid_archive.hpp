@@ -27,7 +27,7 @@ class GridArchive {
 
   // Within the batch only the best policy of each cell (highest reward; the
   // later one on ties) competes with the incumbent, and replaces it if its
-  // reward is >= the incumbent's (SPEC §4). Returns one entry per policy.
+  // reward is >= the incumbent's (docs/spec.md §4). Returns one entry per policy.
   std::vector<Insertion> insert(const PolicySet& batch);
 
   std::size_t size() const { return filled_.size(); }

@@ -1,5 +1,5 @@
 #pragma once
-// An emitter's improvement (paper eq. 3, SPEC §4): how much the mean reward
+// An emitter's improvement (paper eq. 3, docs/spec.md §4): how much the mean reward
 // of its populations rose over the generations it ran.
 #include <cstddef>
 #include <vector>

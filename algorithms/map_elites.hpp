@@ -1,5 +1,5 @@
 #pragma once
-// MAP-Elites (Mouret & Clune 2015; SPEC §4): a 50 x 50 grid of elites over
+// MAP-Elites (Mouret & Clune 2015; docs/spec.md §4): a 50 x 50 grid of elites over
 // the BD bounds, seeded with random genomes, then batches of children, each
 // a sigma-mutated copy of an elite drawn uniformly from the grid.
 #include <optional>

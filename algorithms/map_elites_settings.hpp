@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of MAP-Elites and CMA-ME (SPEC §4, the paper's appendix); the
+// Parameters of MAP-Elites and CMA-ME (docs/spec.md §4, the paper's appendix); the
 // mutation sigma of ME is AlgorithmSettings::sigma, shared with NS.
 namespace serene {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Novelty (SPEC §3): mean Euclidean distance from a BD to its k nearest
+// Novelty (docs/spec.md §3): mean Euclidean distance from a BD to its k nearest
 // neighbours in a reference set. A query that is itself a member of the set
 // is excluded by identity; with fewer than k others, the mean is over what
 // exists (0 with none). Distances are summed in ascending order, so the

@@ -1,5 +1,5 @@
 #pragma once
-// Novelty Search (SPEC §4): a (mu + lambda) loop that keeps the most novel
+// Novelty Search (docs/spec.md §4): a (mu + lambda) loop that keeps the most novel
 // of parents and offspring, with an unbounded novelty archive fed N_Q
 // uniformly drawn offspring per generation.
 #include "algorithms/algorithm.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// NSGA-II on (novelty, reward), both maximised (SPEC §4): Novelty Search's
+// NSGA-II on (novelty, reward), both maximised (docs/spec.md §4): Novelty Search's
 // loop, offspring, reference set and archive unchanged, with survivors chosen
 // by non-dominated sorting and crowding distance instead of novelty alone.
 #include <array>

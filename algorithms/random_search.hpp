@@ -1,5 +1,5 @@
 #pragma once
-// Random search (SPEC §4): every generation evaluates fresh N(0, 1) genomes.
+// Random search (docs/spec.md §4): every generation evaluates fresh N(0, 1) genomes.
 // Like NS, it stores N_Q uniformly drawn policies of each generation in its
 // archive, so both return an archive of the same kind.
 #include "algorithms/algorithm.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// SERENE (paper §4, Algorithms 1-3; SPEC §4): a meta-scheduler that splits
+// SERENE (paper §4, Algorithms 1-3; docs/spec.md §4): a meta-scheduler that splits
 // the budget in chunks of K evaluations, given in turn to exploration (the
 // NoveltySearch class, unchanged) and to exploitation by emitters started
 // from the rewarded policies NS met. With no reward ever found it is NS,

@@ -1,11 +1,11 @@
 #pragma once
-// SERENE's own parameters (SPEC §4, the paper's appendix); the NS and
+// SERENE's own parameters (docs/spec.md §4, the paper's appendix); the NS and
 // mutation parameters it shares with NS live in AlgorithmSettings.
 #include <cstddef>
 
 namespace serene {
 
-// How the novelty of a point outside the reference set is taken. SPEC §3
+// How the novelty of a point outside the reference set is taken. docs/spec.md §3
 // excludes only a member, by identity; the released code dropped the nearest
 // neighbour of every query. For members both rules agree.
 enum class NoveltyExclusion { identity, nearest };

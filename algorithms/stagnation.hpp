@@ -1,5 +1,5 @@
 #pragma once
-// SERENE's emitter termination (SPEC §4, the paper's appendix B, after the
+// SERENE's emitter termination (docs/spec.md §4, the paper's appendix B, after the
 // stagnation criterion of CMA-ES): over the last B generations, the rewards
 // of the emitter's population no longer improve.
 #include <cstddef>

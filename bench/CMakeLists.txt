@@ -12,7 +12,7 @@ if(mujoco_FOUND)
   target_link_libraries(serene_bench PRIVATE serene_task_antmaze)
 endif()
 
-# The MPI spread's batch latency (bench/README.md, "MPI"); run by scripts/bench-spread.sh.
+# The MPI spread's batch latency (bench/README.md, "MPI: batch latency of the spread"); run by scripts/bench-spread.sh.
 if(MPI_CXX_FOUND)
   add_executable(serene_spread_latency spread_latency.cpp)
   target_link_libraries(serene_spread_latency PRIVATE serene_task_hardmaze serene_task_redarm serene_experiment)
@@ -22,7 +22,7 @@ if(MPI_CXX_FOUND)
   endif()
 endif()
 
-# The Curling agreement study (README.md, Curling): SoA against Box2D.
+# The Curling agreement study (docs/tasks/curling.md, "Agreement on what the experiment sees"): SoA against Box2D.
 add_executable(curling_agreement curling_agreement.cpp)
 target_link_libraries(curling_agreement PRIVATE serene_task_curling serene_algorithms)
 target_compile_definitions(curling_agreement PRIVATE SERENE_CURLING_GOLDEN="${PROJECT_SOURCE_DIR}/tests/data/curling_golden.csv")

@@ -1,6 +1,6 @@
 // curling_agreement: the SoA backend against Box2D on what the experiment
 // sees, the final ball positions of a set of genomes (the study behind the
-// agreement table of README.md, Curling).
+// agreement table of docs/tasks/curling.md, "Agreement on what the experiment sees").
 //   curling_agreement [--random N] [--seed S] [--threads T] [--golden FILE]
 // evaluates the golden genomes, N random N(0, 1) genomes and N random
 // N(0, 2.5^2) genomes (clipped to [-5, 5]) on both backends and prints one

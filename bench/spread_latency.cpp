@@ -3,7 +3,7 @@
 // times `--batches` batches of `--batch` random genomes, either spread over
 // every rank or evaluated by rank 0 alone, and prints one line. It measures
 // what kMinSpreadSeconds (experiment/batch_split.hpp) is chosen from;
-// scripts/bench-spread.sh runs the whole grid (bench/README.md).
+// scripts/bench-spread.sh runs the whole grid (bench/README.md, "MPI: batch latency of the spread").
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>

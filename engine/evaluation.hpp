@@ -1,5 +1,5 @@
 #pragma once
-// The seam between algorithms and tasks (DESIGN.md): a batch of genomes in
+// The seam between algorithms and tasks (docs/architecture.md): a batch of genomes in
 // one row-major block goes in, a struct of arrays comes out. One call
 // evaluates a whole batch; the task decides how to split it across threads.
 #include <array>

@@ -9,7 +9,7 @@ namespace serene {
 namespace {
 
 // A layer's sums for `count` individuals, y = x W + b, each output summed as
-// acc = 0; acc += x[i] * W[i][j] in input order; + bias (SPEC §1).
+// acc = 0; acc += x[i] * W[i][j] in input order; + bias (docs/spec.md §1).
 void layer_sums(int in, int out, const double* genomes, std::size_t genome_stride, std::size_t offset,
                 std::size_t count, const double* x, double* y) {
   for (std::size_t t = 0; t < count; ++t) {
@@ -48,7 +48,7 @@ void fixed_layer_sums(int, int, const double* genomes, std::size_t genome_stride
   }
 }
 
-// The layer shapes of the four tasks' networks (SPEC §1 table).
+// The layer shapes of the four tasks' networks (docs/spec.md §1 table).
 struct FixedShape {
   int in, out;
   Controller::LayerSums sums;

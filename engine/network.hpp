@@ -1,5 +1,5 @@
 #pragma once
-// The policy network of every task (SPEC §1): fully connected layers
+// The policy network of every task (docs/spec.md §1): fully connected layers
 // [inputs, hidden..., outputs], each layer a row-major (in x out) weight
 // matrix followed by ONE scalar bias, activation 2/(1+e^-z) - 1 everywhere.
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// The reward rule shared by every task (SPEC §1): the first area, in list
+// The reward rule shared by every task (docs/spec.md §1): the first area, in list
 // order, whose centre lies within its radius of the final point pays
 // (R - d)/R; elsewhere the reward is 0 and the area -1.
 #include <vector>

@@ -11,7 +11,7 @@ namespace serene {
 // A batch is spread when rank 0 alone would take at least this long. The
 // time, not the number of genomes, decides: a spread costs up to about a
 // millisecond of messages and waiting on a loaded machine, while a genome
-// costs 0.1 ms (arm) to 1.5 s (ant). bench/README.md, "MPI", has the
+// costs 0.1 ms (arm) to 1.5 s (ant). bench/README.md, "MPI: batch latency of the spread", has the
 // figures this is chosen from.
 constexpr double kMinSpreadSeconds = 0.010;
 

@@ -1,6 +1,6 @@
 #pragma once
 // The rows of metrics.csv, kept by observing the run's budget: the run's
-// metrics (SPEC §5) and its evaluations per phase at every multiple of
+// metrics (docs/spec.md §5) and its evaluations per phase at every multiple of
 // `row_every` evaluations, so that rows of different runs line up whatever
 // their batch sizes.
 #include <vector>

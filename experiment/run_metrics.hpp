@@ -1,5 +1,5 @@
 #pragma once
-// The run's metrics against evaluations (SPEC §5), over every evaluated
+// The run's metrics against evaluations (docs/spec.md §5), over every evaluated
 // policy of every phase.
 #include <cstddef>
 #include <vector>

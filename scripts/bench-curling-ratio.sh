@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Curling speed ratio, SoA backend over Box2D, as bench/README.md reports it: runs
+# The Curling speed ratio, SoA backend over Box2D, as bench/README.md, "Curling", reports it: runs
 # the documented serene_bench command RUNS times (both backends in one process, their
 # repetitions interleaved) and prints one line per run with the medians and the ratios
 # on 1 and 2 threads. This machine's speed drifts for minutes at a time, so a single

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Batch latency of the MPI spread against local evaluation (bench/README.md,
-# "MPI"): for each task and batch size, milliseconds per batch for
+# "MPI: batch latency of the spread"): for each task and batch size, milliseconds per batch for
 #   local2  one process, 2 threads (no MPI)
 #   alone1  2 ranks, 1 thread each, rank 0 evaluating alone (what a batch
 #           under kMinSpreadBatch gets)

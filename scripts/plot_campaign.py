@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The paper's figures (§6, SPEC §5) and the summary table of a campaign folder
+"""The paper's figures (§6, docs/spec.md §5) and the summary table of a campaign folder
 written by serene_campaign.
 
 Writes, and prints the paths of:
@@ -101,7 +101,7 @@ def plot_max_reward(grid, runs, out):
 
 
 def budget_shares(run, areas):
-    """Shares of a run's evaluations: unrewarded, then rewarded in each area (SPEC §5)."""
+    """Shares of a run's evaluations: unrewarded, then rewarded in each area (docs/spec.md §5)."""
     s = run["summary"]
     return [s["evals_exploration"] / s["evaluations"]] + [s["evals_per_area"][a] / s["evaluations"] for a in range(areas)]
 

@@ -2,7 +2,7 @@
 
 Shared by plot_runs.py, summarize_runs.py and plot_campaign.py; needs no
 matplotlib. A run folder holds config.json, metrics.csv, the *_archive.csv
-files and, once finished, summary.json (README, "Run folder").
+files and, once finished, summary.json (docs/cli.md, "Run folder").
 """
 import csv
 import json
@@ -83,7 +83,7 @@ def summary_rows(summaries):
 
 
 def summary_markdown(rows):
-    """The rows as README's Markdown table."""
+    """The rows as the Markdown tables of docs/results.md (a campaign's summary.md)."""
     areas = max(len(row["max_reward"]) for row in rows)
     header = ["task", "algorithm", "runs", "coverage", "archive coverage"]
     header += ["max reward area %d" % a for a in range(areas)] + ["evals/s"]

@@ -1,4 +1,4 @@
-// The shipped MJCF compiles to the original ant maze (SPEC §2.4, data/README.md).
+// The shipped MJCF compiles to the original ant maze (docs/spec.md §2.4, tests/data/README.md).
 #include <gtest/gtest.h>
 
 #include <unistd.h>

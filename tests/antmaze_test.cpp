@@ -1,4 +1,4 @@
-// The ant maze against the original MuJoCo runs (data/README.md, "Ant maze"),
+// The ant maze against the original MuJoCo runs (tests/data/README.md, "Ant maze"),
 // and the evaluator's threads and reset noise.
 #include <gtest/gtest.h>
 
@@ -49,7 +49,7 @@ AntmazeSettings without_noise(int steps) {
 }
 
 TEST(AntmazeGolden, TorsoOverTheFirstTenControlStepsOfAll28Genomes) {
-  // Before the chaos sets in, any faithful model agrees to ~1e-12 (README).
+  // Before the chaos sets in, any faithful model agrees to ~1e-12 (tests/data/README.md, "Ant maze").
   const GoldenTable golden = read_golden("antmaze_golden.csv");
   const GoldenTable trajectory = read_golden("antmaze_golden_traj.csv");
   const GoldenRuns runs = golden_runs(golden, 300);
@@ -80,7 +80,7 @@ TEST(AntmazeGolden, TorsoOverTheFirstTenControlStepsOfAll28Genomes) {
 }
 
 // Exact: a 1e-14 change of the controls moves 26 of 48 ants by more than 0.1
-// at step 300 (README), so only bit-identical arithmetic matches. It holds
+// at step 300 (tests/data/README.md, "Ant maze"), so only bit-identical arithmetic matches. It holds
 // with this MuJoCo (Debian's 2.2.2) and glibc's exp on an FMA-capable x86-64.
 void expect_golden_final_positions(int steps, std::size_t expected_rows) {
   const GoldenTable golden = read_golden("antmaze_golden.csv");

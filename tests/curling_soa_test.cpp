@@ -354,7 +354,7 @@ TEST(CurlingSoaDistribution, GoldenGenomesAgreeWithBox2d) {
   EXPECT_NEAR(soa.coverage, box2d.coverage, 2.0 / 2500 + 1e-12);
 }
 
-// 300 random N(0, 1) genomes (the in-test sample; 2000 in README's study).
+// 300 random N(0, 1) genomes (the in-test sample; 2000 in the study of docs/tasks/curling.md).
 // Both backends see the same genomes, so the differences are paired and far
 // smaller than a share's sampling error (0.03 at n = 300). Measured: equal
 // rewarded and untouched shares, coverage 0.023 against Box2D's 0.022, 0.407

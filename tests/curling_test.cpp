@@ -13,7 +13,7 @@ namespace {
 using serene::testing::read_golden;
 
 // Box2D 2.4.1 is the simulator the golden files came from, so every value is
-// expected bit for bit (data/README.md: a 1-ulp motor change moves 181/400 balls).
+// expected bit for bit (tests/data/README.md, "Curling": a 1-ulp motor change moves 181/400 balls).
 TEST(CurlingBox2dGolden, FinalBallPositionsAndRewards) {
   const auto golden = read_golden("curling_golden.csv");
   CurlingSettings settings;

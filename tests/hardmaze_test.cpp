@@ -52,7 +52,7 @@ TEST(HardmazeGolden, TrajectoriesAndSensorsStepByStep) {
 
 
 TEST(HardmazeGolden, FinalPosesAndRewardsOfAll32Genomes) {
-  // Exact equality: data/README.md shows that a 1-ulp change of one wheel
+  // Exact equality: tests/data/README.md, "HardMaze", shows that a 1-ulp change of one wheel
   // moves 325 of 400 final poses (by up to 131 units). Matching libfastsim's
   // float semantics leaves no room for a tolerance.
   const auto golden = read_golden("hardmaze_golden.csv");

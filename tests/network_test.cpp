@@ -83,7 +83,7 @@ TEST(Controller, ABatchGivesEachIndividualExactlyItsOwnForward) {
   EXPECT_NE(actions[0], actions[2]);
 }
 
-// SPEC §1 written out literally, layer by layer.
+// docs/spec.md §1 written out literally, layer by layer.
 std::vector<double> spec_forward(const NetworkShape& shape, const double* genome, std::vector<double> x,
                                  bool sum_from_bias = false) {
   std::vector<int> widths{shape.inputs};
@@ -108,7 +108,7 @@ std::vector<double> spec_forward(const NetworkShape& shape, const double* genome
 
 TEST(Controller, EveryTasksNetworkSumsExactlyAsSpecified) {
   // The four tasks' shapes run through kernels unrolled for them, the last
-  // shape here through the general loop; each must give SPEC §1's sums bit
+  // shape here through the general loop; each must give docs/spec.md §1's sums bit
   // for bit. Genes spread over many magnitudes make any other summation
   // order round differently (checked below).
   const NetworkShape shapes[] = {{6, 5, 3, 2}, {5, 5, 2, 2}, {20, 5, 2, 20}, {29, 10, 3, 8}, {3, 4, 2, 3}};

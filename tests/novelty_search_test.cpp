@@ -116,7 +116,7 @@ TEST(NoveltySearch, OneSeedFixesTheRun) {
 }
 
 TEST(NoveltySearch, ExploresTheArmBetterThanRandomSearch) {
-  // SPEC §6: NS covers far more of the arm's reachable space than random
+  // docs/spec.md §6: NS covers far more of the arm's reachable space than random
   // genomes (at 5000 evaluations about 0.47 against 0.34).
   auto mean_coverage = [](const std::string& name) {
     double sum = 0;

@@ -14,7 +14,7 @@ namespace {
 
 using serene::testing::read_golden;
 
-// data/README.md: the arm is well conditioned, ULP-level differences (another
+// tests/data/README.md, "Redundant arm, 20 DoF": the arm is well conditioned, ULP-level differences (another
 // libm's sin/cos/exp) stay below 1e-14 over an episode. 1e-12 leaves room
 // for that and still catches any change of rule, which moves the end
 // effector by at least ~1e-6 in a step.

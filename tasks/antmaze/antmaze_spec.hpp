@@ -1,5 +1,5 @@
 #pragma once
-// Constants of the ant maze (SPEC §2.4, data/README.md), named once. The
+// Constants of the ant maze (docs/spec.md §2.4, tests/data/README.md), named once. The
 // physics itself (ant, walls, masses, options) is the MJCF model in assets/.
 #include <vector>
 

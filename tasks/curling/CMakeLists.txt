@@ -26,7 +26,7 @@ add_executable(serene_curling main.cpp)
 target_link_libraries(serene_curling PRIVATE serene_binding_curling)
 
 # The SoA physics has no original to match bit for bit, and -O3 changes no value here
-# (no fast-math, no contraction: the same run files, checked): 1 to 10 % faster (bench/README.md).
+# (no fast-math, no contraction: the same run files, checked): 1 to 10 % faster (bench/README.md, "Curling").
 # It is also built for x86-64-v3 (AVX2, three-operand instructions) when the building
 # machine has it: -ffp-contract=off keeps FMA out, so every value stays the same (run files
 # compared), with 6 % fewer instructions. Turn SERENE_SOA_X86_64_V3 off for binaries that

@@ -1,6 +1,6 @@
 #pragma once
-// The curling scene in Box2D 2.4.1, built exactly as the original (SPEC §2.2,
-// data/README.md): the reference backend. One world, reused across episodes.
+// The curling scene in Box2D 2.4.1, built exactly as the original (docs/spec.md §2.2,
+// tests/data/README.md): the reference backend. One world, reused across episodes.
 #include <memory>
 
 #include "tasks/curling/curling_spec.hpp"

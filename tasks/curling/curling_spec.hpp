@@ -1,5 +1,5 @@
 #pragma once
-// Constants of Curling (SPEC §2.2, data/README.md "Curling"), named once.
+// Constants of Curling (docs/spec.md §2.2, tests/data/README.md, "Curling"), named once.
 // The reference computed them in double (Python) and handed them to Box2D as
 // float; they are written here the same way.
 #include <vector>

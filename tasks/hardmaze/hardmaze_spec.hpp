@@ -1,5 +1,5 @@
 #pragma once
-// Constants of HardMaze (SPEC §2.1, data/README.md), named once. Values that
+// Constants of HardMaze (docs/spec.md §2.1, tests/data/README.md), named once. Values that
 // libfastsim keeps in float are float here, computed as it computes them.
 #include <cmath>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // libfastsim's differential-drive kinematics, collision disc, bumpers and
-// lasers for one robot, with its float/double semantics (data/README.md,
+// lasers for one robot, with its float/double semantics (tests/data/README.md,
 // "libfastsim details that decide bit-exactness").
 #include "tasks/hardmaze/hardmaze_spec.hpp"
 #include "tasks/hardmaze/maze_map.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Geometry and legality of one arm posture (SPEC §2.3, data/README.md).
+// Geometry and legality of one arm posture (docs/spec.md §2.3, tests/data/README.md).
 #include <array>
 
 #include "tasks/redarm/redarm_spec.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Constants of the 20-DoF redundant arm (SPEC §2.3), named once.
+// Constants of the 20-DoF redundant arm (docs/spec.md §2.3), named once.
 #include <array>
 #include <cmath>
 

@@ -30,7 +30,7 @@ class RecordingTask : public BatchEvaluator {
 };
 
 // The evaluation that should hold each cell of a grid archive that keeps, per
-// cell, the best reward seen, the latest one on ties (SPEC: reward >= incumbent).
+// cell, the best reward seen, the latest one on ties (docs/spec.md §4: reward >= incumbent).
 inline std::map<std::size_t, long> expected_elites(const RecordingTask& task, const BdGrid& grid) {
   std::map<std::size_t, long> expected;  // cell -> evaluation of its elite
   for (std::size_t e = 0; e < task.rewards.size(); ++e) {

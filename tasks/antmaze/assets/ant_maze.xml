@@ -1,4 +1,4 @@
-<!-- SERENE's ant maze (SPEC §2.4): MuJoCo's four-legged ant in a walled maze.
+<!-- SERENE's ant maze (docs/spec.md §2.4): MuJoCo's four-legged ant in a walled maze.
      Leg k's hip turns about z, its ankle lifts the foot; legs 1-4 point to
      (+x,+y), (-x,+y), (-x,-y), (+x,-y). -->
 <mujoco model="serene_ant_maze">
