@@ -78,7 +78,8 @@ void report(const char* set, const GenomeMatrix& genomes, int threads) {
   }
   for (int b = 0; b < 2; ++b) {
     const OutcomeStatistics s = outcome_statistics(outcomes[b], problem);
-    std::printf("| %s | %zu | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.1f |\n", set, s.episodes, backend_name(backends[b]),
+    std::printf("| %s | %zu | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.1f |\n", set, s.episodes,
+                name_of(kBackends, backends[b]).c_str(),
                 s.rewarded_share[0], s.rewarded_share[1], s.coverage, s.untouched_share, s.wall_share,
                 genomes.rows() / seconds[b]);
   }

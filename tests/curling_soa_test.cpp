@@ -372,9 +372,9 @@ TEST(CurlingSoaDistribution, RandomGenomesAgreeWithBox2d) {
 }
 
 TEST(CurlingSoa, BackendNames) {
-  EXPECT_EQ(parse_backend("soa"), Backend::soa);
-  EXPECT_EQ(parse_backend("box2d"), Backend::box2d);
-  EXPECT_THROW(parse_backend("bullet"), std::invalid_argument);
+  EXPECT_EQ(value_named(kBackends, "soa", "backend"), Backend::soa);
+  EXPECT_EQ(value_named(kBackends, "box2d", "backend"), Backend::box2d);
+  EXPECT_THROW(value_named(kBackends, "bullet", "backend"), std::invalid_argument);
   EXPECT_EQ(CurlingSettings{}.backend, Backend::soa);  // the default
 }
 

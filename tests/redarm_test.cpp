@@ -199,7 +199,7 @@ TEST(RedarmEvaluator, RejectsGenomesOfTheWrongSize) {
   RedarmEvaluator evaluator(RedarmSettings{});
   Evaluations out;
   EXPECT_THROW(evaluator.evaluate(GenomeMatrix(2, 10), out), std::invalid_argument);
-  EXPECT_THROW(parse_reward_mode("sometimes"), std::invalid_argument);
+  EXPECT_THROW(value_named(kRewardModes, "sometimes", "reward mode"), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #include <cmath>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "algorithms/bindings/named_values.hpp"
+#include "algorithms/bindings/named_option.hpp"
 #include "algorithms/cma_me.hpp"
 
 namespace serene {

@@ -1,5 +1,5 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "algorithms/bindings/named_values.hpp"
+#include "algorithms/bindings/named_option.hpp"
 #include "algorithms/serene.hpp"
 #include "algorithms/stagnation.hpp"
 

@@ -2,6 +2,7 @@
 
 #include <mutex>
 
+#include "algorithms/bindings/named_option.hpp"
 #include "tasks/antmaze/antmaze_evaluator.hpp"
 
 namespace serene {
@@ -10,8 +11,10 @@ namespace {
 
 struct AntmazeFlags {
   std::string model_path = antmaze::default_model_path();
-  std::string reset_noise = "on";
+  bool reset_noise = true;
 };
+
+const NamedValues<bool> kResetNoise = {{"on", true}, {"off", false}};
 
 }  // namespace
 
@@ -22,32 +25,30 @@ TaskBinding antmaze_binding() {
   task.add_options = [](CLI::App& app, PluginSettings& own) {
     AntmazeFlags& flags = own.get<AntmazeFlags>();
     app.add_option("--model", flags.model_path, "MJCF model of the ant in the maze")->capture_default_str();
-    app.add_option("--reset-noise", flags.reset_noise,
-                   "on: every episode starts from qpos0 + U(-0.1, 0.1), velocity N(0, 0.1^2), drawn once from "
-                   "--seed (the original); off: from qpos0 at rest")
-        ->check(CLI::IsMember({"on", "off"}))
-        ->capture_default_str();
+    add_named_option(app, "--reset-noise", flags.reset_noise, kResetNoise,
+                     "on: every episode starts from qpos0 + U(-0.1, 0.1), velocity N(0, 0.1^2), drawn once from "
+                     "--seed (the original); off: from qpos0 at rest");
   };
   task.describe = [](const PluginSettings& own) {
     const AntmazeFlags flags = own.value<AntmazeFlags>();
     // Reward areas in BD units (to_bd's centre and scale), for plots.
     return nlohmann::json{
         {"model", flags.model_path},
-        {"reset_noise", flags.reset_noise},
+        {"reset_noise", name_of(kResetNoise, flags.reset_noise)},
         {"frame_skip", antmaze::kFrameSkip},
         {"reward_areas", reward_areas_json(antmaze::kRewardAreas, antmaze::kArenaCentre, antmaze::kArenaSize)}};
   };
   task.read = [](const nlohmann::json& settings, PluginSettings& own) {
     AntmazeFlags& flags = own.get<AntmazeFlags>();
     settings.at("model").get_to(flags.model_path);
-    settings.at("reset_noise").get_to(flags.reset_noise);
+    flags.reset_noise = value_named(kResetNoise, settings.at("reset_noise"), "reset_noise");
   };
   task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     const AntmazeFlags flags = own.value<AntmazeFlags>();
     antmaze::AntmazeSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
-    settings.reset_noise = flags.reset_noise == "on";
+    settings.reset_noise = flags.reset_noise;
     settings.seed = runtime.seed;
     // MuJoCo's XML loader keeps the last parsed model in a global (for
     // mj_saveLastXML): runs side by side in serene_campaign load one at a time.

@@ -1,5 +1,6 @@
 #include "tasks/curling/curling_binding.hpp"
 
+#include "algorithms/bindings/named_option.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
 
 namespace serene {
@@ -7,7 +8,7 @@ namespace serene {
 namespace {
 
 struct CurlingFlags {
-  std::string backend = "soa";
+  curling::Backend backend = curling::Backend::soa;
 };
 
 // The four walls as [x_min, y_min, x_max, y_max] in the table frame (BD
@@ -27,24 +28,22 @@ TaskBinding curling_binding() {
   task.name = "curling";
   task.default_episode_steps = curling::kEpisodeSteps;
   task.add_options = [](CLI::App& app, PluginSettings& own) {
-    app.add_option("--backend", own.get<CurlingFlags>().backend,
-                   "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)")
-        ->check(CLI::IsMember({"soa", "box2d"}))
-        ->capture_default_str();
+    add_named_option(app, "--backend", own.get<CurlingFlags>().backend, curling::kBackends,
+                     "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)");
   };
   task.describe = [](const PluginSettings& own) {
-    return nlohmann::json{{"backend", own.value<CurlingFlags>().backend},
+    return nlohmann::json{{"backend", name_of(curling::kBackends, own.value<CurlingFlags>().backend)},
                           {"reward_areas", reward_areas_json(curling::kRewardAreas)},
                           {"walls", walls_json()}};
   };
   task.read = [](const nlohmann::json& settings, PluginSettings& own) {
-    settings.at("backend").get_to(own.get<CurlingFlags>().backend);
+    own.get<CurlingFlags>().backend = value_named(curling::kBackends, settings.at("backend"), "backend");
   };
   task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     curling::CurlingSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
-    settings.backend = curling::parse_backend(own.value<CurlingFlags>().backend);
+    settings.backend = own.value<CurlingFlags>().backend;
     return std::unique_ptr<BatchEvaluator>(new curling::CurlingEvaluator(settings));
   };
   return task;

@@ -34,13 +34,7 @@ class Box2dSlice {
   std::vector<std::unique_ptr<Box2dTable>> tables_;
 };
 
-Backend parse_backend(const std::string& name) {
-  if (name == "soa") return Backend::soa;
-  if (name == "box2d") return Backend::box2d;
-  throw std::invalid_argument("unknown curling backend '" + name + "' (expected soa or box2d)");
-}
-
-const char* backend_name(Backend backend) { return backend == Backend::soa ? "soa" : "box2d"; }
+const NamedValues<Backend> kBackends = {{"soa", Backend::soa}, {"box2d", Backend::box2d}};
 
 CurlingEvaluator::CurlingEvaluator(const CurlingSettings& settings)
     : backend_(settings.backend),

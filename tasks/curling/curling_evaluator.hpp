@@ -6,6 +6,7 @@
 
 #include "engine/episode_runner.hpp"
 #include "engine/evaluation.hpp"
+#include "engine/named_values.hpp"
 #include "tasks/curling/curling_spec.hpp"
 
 namespace serene::curling {
@@ -15,8 +16,7 @@ class SoaTables;
 
 // soa: the hand-written physics (the default); box2d: the reference.
 enum class Backend { soa, box2d };
-Backend parse_backend(const std::string& name);  // throws std::invalid_argument
-const char* backend_name(Backend backend);
+extern const NamedValues<Backend> kBackends;  // --backend's names
 
 struct CurlingSettings {
   int episode_steps = kEpisodeSteps;

@@ -13,13 +13,7 @@ namespace {
 constexpr std::size_t kSliceSize = 8;
 }  // namespace
 
-RewardMode parse_reward_mode(const std::string& name) {
-  if (name == "final") return RewardMode::final;
-  if (name == "stop") return RewardMode::stop;
-  throw std::invalid_argument("unknown reward mode '" + name + "' (expected final or stop)");
-}
-
-const char* reward_mode_name(RewardMode mode) { return mode == RewardMode::final ? "final" : "stop"; }
+const NamedValues<RewardMode> kRewardModes = {{"final", RewardMode::final}, {"stop", RewardMode::stop}};
 
 RedarmEvaluator::RedarmEvaluator(const RedarmSettings& settings)
     : reward_mode_(settings.reward_mode),

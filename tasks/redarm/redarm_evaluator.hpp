@@ -5,6 +5,7 @@
 
 #include "engine/episode_runner.hpp"
 #include "engine/evaluation.hpp"
+#include "engine/named_values.hpp"
 #include "tasks/redarm/arm_batch.hpp"
 #include "tasks/redarm/redarm_spec.hpp"
 
@@ -14,8 +15,7 @@ namespace serene::redarm {
 // episode. `stop` (the released code): only an arm stopped by an illegal move
 // inside an area is rewarded.
 enum class RewardMode { final, stop };
-RewardMode parse_reward_mode(const std::string& name);  // throws on a bad name
-const char* reward_mode_name(RewardMode mode);
+extern const NamedValues<RewardMode> kRewardModes;  // --reward-mode's names
 
 struct RedarmSettings {
   int episode_steps = kEpisodeSteps;
