@@ -23,6 +23,8 @@ class PhaseCounts : public BudgetObserver {
   // Empty for an algorithm without phases.
   const std::vector<std::string>& names() const { return names_; }
   const std::vector<long>& counts() const { return counts_; }
+  // The phase the algorithm is in (0 until it enters another).
+  std::size_t current() const { return phase_; }
 
  private:
   std::vector<std::string> names_;

@@ -9,15 +9,18 @@ namespace serene {
 std::string metrics_csv(const std::vector<MetricsRow>& rows, int reward_areas,
                         const std::vector<std::string>& phase_names) {
   std::ostringstream out;
-  out << "evaluations,coverage,uniformity";
+  out << "evaluations,coverage,coverage_exploration,uniformity";
   for (int a = 0; a < reward_areas; ++a) out << ",max_reward_area_" << a;
+  for (int a = 0; a < reward_areas; ++a) out << ",max_reward_archive_area_" << a;
   out << ",evals_exploration";
   for (int a = 0; a < reward_areas; ++a) out << ",evals_area_" << a;
   for (const std::string& phase : phase_names) out << ",evals_phase_" << phase;
   out << '\n';
   for (const MetricsRow& row : rows) {
-    out << row.evaluations << ',' << format_exact(row.coverage) << ',' << format_exact(row.uniformity);
+    out << row.evaluations << ',' << format_exact(row.coverage) << ',' << format_exact(row.coverage_exploration)
+        << ',' << format_exact(row.uniformity);
     for (double reward : row.max_reward) out << ',' << format_exact(reward);
+    for (double reward : row.max_reward_archive) out << ',' << format_exact(reward);
     out << ',' << row.evals_exploration;
     for (long count : row.evals_area) out << ',' << count;
     for (long count : row.evals_phase) out << ',' << count;

@@ -32,18 +32,32 @@ std::vector<long> cell_counts(const BdGrid& grid, const PolicySet& policies) {
   return counts;
 }
 
+std::vector<double> max_reward_per_area(const std::vector<NamedArchive>& archives, int reward_areas) {
+  std::vector<double> best(reward_areas, 0.0);
+  for (const NamedArchive& archive : archives) {
+    const Evaluations& outcomes = archive.policies->outcomes;
+    for (std::size_t i = 0; i < archive.policies->size(); ++i)
+      if (outcomes.area[i] >= 0 && outcomes.reward[i] > 0)
+        best[outcomes.area[i]] = std::max(best[outcomes.area[i]], outcomes.reward[i]);
+  }
+  return best;
+}
+
 RunMetrics::RunMetrics(const ProblemInfo& problem)
-    : grid_(problem), cell_counts_(grid_.cell_count(), 0) {
+    : grid_(problem), cell_counts_(grid_.cell_count(), 0), exploration_cell_counts_(grid_.cell_count(), 0) {
   totals_.max_reward.assign(problem.reward_areas, 0.0);
+  totals_.max_reward_archive.assign(problem.reward_areas, 0.0);
   totals_.evals_area.assign(problem.reward_areas, 0);
 }
 
-void RunMetrics::observe(const Evaluations& batch) {
-  for (std::size_t i = 0; i < batch.size(); ++i) observe(batch, i);
+void RunMetrics::observe(const Evaluations& batch, bool exploration) {
+  for (std::size_t i = 0; i < batch.size(); ++i) observe(batch, i, exploration);
 }
 
-void RunMetrics::observe(const Evaluations& batch, std::size_t i) {
-  ++cell_counts_[grid_.cell_of(&batch.bd[2 * i])];
+void RunMetrics::observe(const Evaluations& batch, std::size_t i, bool exploration) {
+  const std::size_t cell = grid_.cell_of(&batch.bd[2 * i]);
+  ++cell_counts_[cell];
+  if (exploration) ++exploration_cell_counts_[cell];
   const int area = batch.area[i];
   if (area >= 0 && batch.reward[i] > 0) {
     ++totals_.evals_area[area];
@@ -57,6 +71,7 @@ void RunMetrics::observe(const Evaluations& batch, std::size_t i) {
 MetricsRow RunMetrics::row() const {
   MetricsRow row = totals_;
   row.coverage = coverage(cell_counts_);
+  row.coverage_exploration = coverage(exploration_cell_counts_);
   row.uniformity = uniformity(cell_counts_);
   return row;
 }

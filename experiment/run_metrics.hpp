@@ -1,10 +1,12 @@
 #pragma once
 // The run's metrics against evaluations (SPEC §5), over every evaluated
-// policy of every phase.
+// policy of every phase, and the paper's readings beside them: coverage over
+// the exploration phase only, and max reward over the returned archives.
 #include <cstddef>
 #include <vector>
 
 #include "engine/bd_grid.hpp"
+#include "algorithms/algorithm.hpp"
 #include "algorithms/policy_set.hpp"
 
 namespace serene {
@@ -12,8 +14,10 @@ namespace serene {
 struct MetricsRow {
   long evaluations = 0;
   double coverage = 0.0;
+  double coverage_exploration = 0.0;  // over the exploration phase's evaluations only
   double uniformity = 0.0;
-  std::vector<double> max_reward;  // per area, running max (0 until rewarded)
+  std::vector<double> max_reward;          // per area, running max (0 until rewarded)
+  std::vector<double> max_reward_archive;  // per area, over the archives at that moment
   long evals_exploration = 0;      // evaluations that earned no reward
   std::vector<long> evals_area;    // evaluations rewarded in each area
   std::vector<long> evals_phase;   // per phase of the algorithm, if it has phases
@@ -26,21 +30,27 @@ double coverage(const std::vector<long>& cell_counts);
 double uniformity(const std::vector<long>& cell_counts);
 // Cell histogram of a policy set's BDs.
 std::vector<long> cell_counts(const BdGrid& grid, const PolicySet& policies);
+// Per area, the highest reward of a policy rewarded in it (area >= 0 and
+// reward > 0) in any of the archives; 0 for an area none is rewarded in.
+std::vector<double> max_reward_per_area(const std::vector<NamedArchive>& archives, int reward_areas);
 
 class RunMetrics {
  public:
   explicit RunMetrics(const ProblemInfo& problem);
 
-  void observe(const Evaluations& batch);
-  // Policy i of the batch alone, so that rows can fall inside a batch.
-  void observe(const Evaluations& batch, std::size_t i);
+  // Every policy of the batch, as exploration (or not).
+  void observe(const Evaluations& batch, bool exploration = true);
+  // Policy i of the batch alone, so that rows can fall inside a batch;
+  // `exploration` if it was evaluated in the algorithm's exploration phase.
+  void observe(const Evaluations& batch, std::size_t i, bool exploration);
   MetricsRow row() const;
   const BdGrid& grid() const { return grid_; }
 
  private:
   BdGrid grid_;
   std::vector<long> cell_counts_;
-  MetricsRow totals_;  // coverage/uniformity filled in by row()
+  std::vector<long> exploration_cell_counts_;
+  MetricsRow totals_;  // coverage/uniformity filled in by row(), archives by the caller
 };
 
 }  // namespace serene

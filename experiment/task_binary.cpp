@@ -58,9 +58,14 @@ class BatchCallback : public BudgetObserver {
 };
 
 json row_json(const MetricsRow& row) {
-  return {{"evaluations", row.evaluations},           {"coverage", row.coverage},
-          {"uniformity", row.uniformity},             {"max_reward_per_area", row.max_reward},
-          {"evals_exploration", row.evals_exploration}, {"evals_per_area", row.evals_area}};
+  return {{"evaluations", row.evaluations},
+          {"coverage", row.coverage},
+          {"coverage_exploration", row.coverage_exploration},
+          {"uniformity", row.uniformity},
+          {"max_reward_per_area", row.max_reward},
+          {"max_reward_archive_per_area", row.max_reward_archive},
+          {"evals_exploration", row.evals_exploration},
+          {"evals_per_area", row.evals_area}};
 }
 
 int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& evaluator) {
@@ -153,7 +158,7 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
 
   const int areas = simulator.problem().reward_areas;
   EvaluationBudget budget(checkpointing ? journaled : simulator, config.budget);
-  MetricsLog metrics(simulator.problem(), config.metrics_every);
+  MetricsLog metrics(simulator.problem(), config.metrics_every, algorithm.get());
   MetricsWriter metrics_writer((dir / "metrics.csv").string(), areas);
   ProgressLine progress(program + " " + config.algorithm, !config.quiet);
   const auto start = std::chrono::steady_clock::now();

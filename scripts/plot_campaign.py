@@ -7,16 +7,19 @@ Writes, and prints the paths of:
                                                seeds, one panel per task, one line per algorithm
   CAMPAIGN_DIR/figures/max_reward.{png,pdf}    max reward against evaluations, one row of panels
                                                per task, one panel per reward area
+These two read the paper's metrics by default: coverage of the exploration
+evaluations (SERENE's NS phase) and max reward over the returned archives;
+--metric all-evaluations reads them over every evaluation instead.
   CAMPAIGN_DIR/figures/budget_split.{png,pdf}  a stacked bar per algorithm: the share of the
                                                budget unrewarded (exploration), then in each area;
                                                "serene (phases)": SERENE's exploration phase, then
                                                its emitters' evaluations by ancestor area
   CAMPAIGN_DIR/figures/archives.{png,pdf}      the final archives of the first seed, one panel
                                                per (task, algorithm), over the task's picture
-  CAMPAIGN_DIR/summary.md, summary.csv         final coverage and max reward per area,
-                                               mean ± std, per (task, algorithm)
+  CAMPAIGN_DIR/summary.md, summary.csv         final coverage and max reward per area, both
+                                               readings, mean ± std, per (task, algorithm)
 Runs without summary.json (unfinished) are left out, and named on stderr.
-Usage: plot_campaign.py CAMPAIGN_DIR
+Usage: plot_campaign.py [--metric paper|all-evaluations] CAMPAIGN_DIR
 """
 import argparse
 import os
@@ -27,6 +30,11 @@ from serene_results import (curve_mean_std, mean_std, read_json, read_run, summa
                             summary_rows, write_atomically)
 
 FORMATS = ("png", "pdf")
+# The metrics.csv columns each --metric plots: coverage, and area %d's max reward.
+METRICS = {
+    "paper": ("coverage_exploration", "max_reward_archive_area_%d"),
+    "all-evaluations": ("coverage", "max_reward_area_%d"),
+}
 
 
 def read_campaign(folder):
@@ -60,12 +68,13 @@ def algorithms_of(grid, runs, task):
     return [a for a in grid["algorithms"] if (task, a) in runs]
 
 
-def plot_coverage(grid, runs, out):
+def plot_coverage(grid, runs, out, metric):
+    column = METRICS[metric][0]
     tasks = grid["tasks"]
     fig, axes = plt.subplots(1, len(tasks), figsize=(4.5 * len(tasks), 3.6), squeeze=False)
     for ax, task in zip(axes[0], tasks):
         for algorithm in algorithms_of(grid, runs, task):
-            band(ax, runs[(task, algorithm)], "coverage", algorithm, colour(grid, algorithm))
+            band(ax, runs[(task, algorithm)], column, algorithm, colour(grid, algorithm))
         ax.set_title(task)
         ax.set_xlabel("evaluations")
         ax.set_ylim(0, 1)
@@ -79,7 +88,8 @@ def areas_of(runs, task):
     return next(r for (t, _), rs in runs.items() if t == task for r in rs)["config"]["problem"]["reward_areas"]
 
 
-def plot_max_reward(grid, runs, out):
+def plot_max_reward(grid, runs, out, metric):
+    column = METRICS[metric][1]
     tasks = [t for t in grid["tasks"] if any(key[0] == t for key in runs)]
     columns = max(areas_of(runs, t) for t in tasks)
     fig, axes = plt.subplots(len(tasks), columns, figsize=(4 * columns, 3.2 * len(tasks)), squeeze=False)
@@ -90,7 +100,7 @@ def plot_max_reward(grid, runs, out):
                 ax.axis("off")
                 continue
             for algorithm in algorithms_of(grid, runs, task):
-                band(ax, runs[(task, algorithm)], "max_reward_area_%d" % a, algorithm, colour(grid, algorithm))
+                band(ax, runs[(task, algorithm)], column % a, algorithm, colour(grid, algorithm))
             ax.set_title("%s, area %d" % (task, a))
             ax.set_xlabel("evaluations")
             ax.set_ylim(0, 1.05)
@@ -164,6 +174,8 @@ def plot_archives(grid, runs, out):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("campaign", help="campaign folder (with campaign.json)")
+    parser.add_argument("--metric", choices=sorted(METRICS), default="paper",
+                        help="coverage and max reward as the paper reads them (default), or over all evaluations")
     args = parser.parse_args()
     try:
         grid, runs, missing = read_campaign(args.campaign)
@@ -175,7 +187,7 @@ def main():
         sys.exit("plot_campaign.py: error: %s holds no complete run" % args.campaign)
     figures = os.path.join(args.campaign, "figures")
     os.makedirs(figures, exist_ok=True)
-    paths = plot_coverage(grid, runs, figures) + plot_max_reward(grid, runs, figures)
+    paths = plot_coverage(grid, runs, figures, args.metric) + plot_max_reward(grid, runs, figures, args.metric)
     paths += plot_budget_split(grid, runs, figures) + plot_archives(grid, runs, figures)
     rows = summary_rows([run["summary"] for group in runs.values() for run in group])
     for name, text in (("summary.md", summary_markdown(rows)), ("summary.csv", summary_csv(rows))):

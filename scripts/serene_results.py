@@ -74,9 +74,11 @@ def summary_rows(summaries):
             "algorithm": algorithm,
             "runs": len(runs),
             "coverage": mean_std([s["coverage"] for s in runs]),
+            "coverage_exploration": mean_std([s["coverage_exploration"] for s in runs]),
             # The first archive by name: novelty_archive (NS, SERENE, NSGA-II, RND), elite_archive (ME, CMA-ME).
             "archive_coverage": mean_std([s["archives"][sorted(s["archives"])[0]]["coverage"] for s in runs]),
             "max_reward": [mean_std([s["max_reward_per_area"][a] for s in runs]) for a in range(areas)],
+            "max_reward_archive": [mean_std([s["max_reward_archive_per_area"][a] for s in runs]) for a in range(areas)],
             "evals_per_second": statistics.mean(s["evaluations_per_second"] for s in runs),
         })
     return rows
@@ -85,13 +87,15 @@ def summary_rows(summaries):
 def summary_markdown(rows):
     """The rows as README's Markdown table."""
     areas = max(len(row["max_reward"]) for row in rows)
-    header = ["task", "algorithm", "runs", "coverage", "archive coverage"]
-    header += ["max reward area %d" % a for a in range(areas)] + ["evals/s"]
+    header = ["task", "algorithm", "runs", "coverage", "exploration coverage", "archive coverage"]
+    header += ["max reward area %d" % a for a in range(areas)]
+    header += ["archive max reward area %d" % a for a in range(areas)] + ["evals/s"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for row in rows:
         cells = [row["task"], row["algorithm"], str(row["runs"]), "%.3f ± %.3f" % row["coverage"],
-                 "%.3f ± %.3f" % row["archive_coverage"]]
-        cells += ["%.3f ± %.3f" % row["max_reward"][a] if a < len(row["max_reward"]) else "" for a in range(areas)]
+                 "%.3f ± %.3f" % row["coverage_exploration"], "%.3f ± %.3f" % row["archive_coverage"]]
+        for name in ("max_reward", "max_reward_archive"):
+            cells += ["%.3f ± %.3f" % row[name][a] if a < len(row[name]) else "" for a in range(areas)]
         cells += ["%.0f" % row["evals_per_second"] if row["evals_per_second"] >= 10 else "%.2f" % row["evals_per_second"]]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
@@ -100,17 +104,19 @@ def summary_markdown(rows):
 def summary_csv(rows):
     """The rows as CSV, mean and std in separate columns (empty for an area the task lacks)."""
     areas = max(len(row["max_reward"]) for row in rows)
-    header = ["task", "algorithm", "runs", "coverage_mean", "coverage_std", "archive_coverage_mean",
-              "archive_coverage_std"]
-    for a in range(areas):
-        header += ["max_reward_area_%d_mean" % a, "max_reward_area_%d_std" % a]
+    header = ["task", "algorithm", "runs", "coverage_mean", "coverage_std", "coverage_exploration_mean",
+              "coverage_exploration_std", "archive_coverage_mean", "archive_coverage_std"]
+    for name in ("max_reward", "max_reward_archive"):
+        for a in range(areas):
+            header += ["%s_area_%d_mean" % (name, a), "%s_area_%d_std" % (name, a)]
     header.append("evaluations_per_second")
     lines = [",".join(header)]
     for row in rows:
         cells = [row["task"], row["algorithm"], str(row["runs"])]
-        cells += ["%.17g" % v for v in row["coverage"] + row["archive_coverage"]]
-        for a in range(areas):
-            cells += ["%.17g" % v for v in row["max_reward"][a]] if a < len(row["max_reward"]) else ["", ""]
+        cells += ["%.17g" % v for v in row["coverage"] + row["coverage_exploration"] + row["archive_coverage"]]
+        for name in ("max_reward", "max_reward_archive"):
+            for a in range(areas):
+                cells += ["%.17g" % v for v in row[name][a]] if a < len(row[name]) else ["", ""]
         cells.append("%.17g" % row["evals_per_second"])
         lines.append(",".join(cells))
     return "\n".join(lines) + "\n"

@@ -42,7 +42,8 @@ TEST_F(RedarmBinary, RunWritesEveryOutputFile) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const std::string metrics = slurp(out / "metrics.csv");
   EXPECT_EQ(csv_header(metrics),
-            "evaluations,coverage,uniformity,max_reward_area_0,max_reward_area_1,max_reward_area_2,"
+            "evaluations,coverage,coverage_exploration,uniformity,max_reward_area_0,max_reward_area_1,"
+            "max_reward_area_2,max_reward_archive_area_0,max_reward_archive_area_1,max_reward_archive_area_2,"
             "evals_exploration,evals_area_0,evals_area_1,evals_area_2");
   // A row at least every 1000 evaluations, ending on the budget.
   std::vector<long> evaluations;
@@ -53,7 +54,7 @@ TEST_F(RedarmBinary, RunWritesEveryOutputFile) {
     std::istringstream fields(line);
     std::string field;
     for (int c = 0; std::getline(fields, field, ','); ++c)
-      if (c >= 6) split += std::stol(field);
+      if (c >= 10) split += std::stol(field);
     EXPECT_EQ(split, evaluations.back());  // exploration + areas = evaluations
   }
   ASSERT_FALSE(evaluations.empty());
@@ -68,6 +69,7 @@ TEST_F(RedarmBinary, RunWritesEveryOutputFile) {
   const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary["evaluations"], 2500);
   EXPECT_GT(summary["coverage"].get<double>(), 0.0);
+  EXPECT_EQ(summary["coverage_exploration"], summary["coverage"]);  // NS has no other phase
   EXPECT_GT(summary["wall_seconds"].get<double>(), 0.0);
   EXPECT_GT(summary["evaluations_per_second"].get<double>(), 0.0);
   EXPECT_EQ(summary["archives"]["novelty_archive"]["size"], 60);

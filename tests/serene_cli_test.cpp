@@ -2,11 +2,14 @@
 // columns and flags.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "experiment/csv.hpp"
 
 namespace serene {
 namespace {
@@ -21,6 +24,18 @@ std::string read_text(const fs::path& path) {
 }
 
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// Raises best[area] to each rewarded policy's reward in an archive file.
+void raise_to_archive_rewards(const fs::path& archive, std::vector<double>& best) {
+  const std::vector<CsvRow> rows = read_csv(archive.string());
+  const std::vector<std::string>& header = rows.at(0).fields;
+  const std::size_t reward = std::find(header.begin(), header.end(), "reward") - header.begin();
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const double value = std::stod(rows[r].fields.at(reward));
+    const int area = std::stoi(rows[r].fields.at(reward + 1));
+    if (area >= 0 && value > 0) best.at(area) = std::max(best[area], value);
+  }
+}
 
 // Runs serene_redarm with `arguments`, stdout and stderr into `dir`; the exit code.
 int run_redarm(const std::string& arguments, const fs::path& dir) {
@@ -55,7 +70,8 @@ TEST_F(SereneBinary, RunWritesTheRewardArchiveTheEmitterLogAndThePhases) {
   EXPECT_GT(std::count(emitters.begin(), emitters.end(), '\n'), 1);
   // The common columns first, unchanged; the phases appended.
   EXPECT_EQ(first_line(read_text(out / "metrics.csv")),
-            "evaluations,coverage,uniformity,max_reward_area_0,max_reward_area_1,max_reward_area_2,"
+            "evaluations,coverage,coverage_exploration,uniformity,max_reward_area_0,max_reward_area_1,"
+            "max_reward_area_2,max_reward_archive_area_0,max_reward_archive_area_1,max_reward_archive_area_2,"
             "evals_exploration,evals_area_0,evals_area_1,evals_area_2,"
             "evals_phase_exploration,evals_phase_bootstrap,evals_phase_emitter");
 
@@ -63,6 +79,17 @@ TEST_F(SereneBinary, RunWritesTheRewardArchiveTheEmitterLogAndThePhases) {
   const auto& phases = summary["evals_per_phase"];
   EXPECT_EQ(phases["exploration"].get<long>() + phases["bootstrap"].get<long>() + phases["emitter"].get<long>(), 3000);
   EXPECT_GT(phases["bootstrap"].get<long>(), 0);
+  // The paper's readings: max reward over both returned archives; coverage
+  // without the emitters' evaluations.
+  std::vector<double> archive_best(3, 0.0);
+  raise_to_archive_rewards(out / "novelty_archive.csv", archive_best);
+  raise_to_archive_rewards(out / "reward_archive.csv", archive_best);
+  EXPECT_EQ(summary["max_reward_archive_per_area"].get<std::vector<double>>(), archive_best);
+  EXPECT_GT(*std::max_element(archive_best.begin(), archive_best.end()), 0.0);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_LE(summary["max_reward_archive_per_area"][a].get<double>(), summary["max_reward_per_area"][a].get<double>());
+  EXPECT_LE(summary["coverage_exploration"].get<double>(), summary["coverage"].get<double>());
+  EXPECT_GT(summary["coverage_exploration"].get<double>(), 0.0);
   EXPECT_GT(summary["algorithm_summary"]["emitters"].get<double>(), 0);
   EXPECT_GT(summary["archives"]["reward_archive"]["size"].get<long>(), 0);
   const auto config = nlohmann::json::parse(read_text(out / "config.json"));
