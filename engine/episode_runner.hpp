@@ -120,6 +120,9 @@ class EpisodeRunner {
       std::size_t kept = 0;
       for (std::size_t k = 0; k < moving.size(); ++k) {
         const std::size_t i = moving[k];
+        // Finite genes far out of the search range can overflow the network's
+        // sums to NaN: stopped here, before the physics turns it into an index.
+        check_finite("action", begin + i, &actions[k * outputs], outputs);
         batch.step(i, &actions[k * outputs]);
         if (batch.settled(i)) continue;
         batch.observe(i, &observations[kept * inputs]);

@@ -145,9 +145,10 @@ TEST(EpisodeRunner, RejectsBadInputWithTheTasksName) {
   genomes.row(6)[0] = std::numeric_limits<double>::quiet_NaN();
   try {
     run_lines(runner, genomes, out);
-    ADD_FAILURE() << "a non-finite position was accepted";
+    ADD_FAILURE() << "a non-finite gene was run";
   } catch (const std::runtime_error& error) {
-    EXPECT_EQ(std::string(error.what()), "line: non-finite position for genome 6");
+    // Stopped at its first action, before the physics could take it.
+    EXPECT_EQ(std::string(error.what()), "line: non-finite action for genome 6");
   }
 }
 

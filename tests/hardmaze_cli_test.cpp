@@ -58,6 +58,23 @@ TEST_F(HardmazeBinary, EveryAlgorithmRunsAShortExperiment) {
   }
 }
 
+// Finite genes far outside the search range (docs/spec.md §1 clips to
+// [-5, 5]) overflow the controller to NaN; that once reached the map as a
+// pixel index and crashed. Now the episode stops with one line naming the row.
+TEST_F(HardmazeBinary, AnOverflowingGenomeStopsWithAOneLineError) {
+  std::string huge, small;
+  for (int g = 0; g < 63; ++g) {
+    huge += std::string(g ? "," : "") + (g % 2 ? "1e307" : "-1e307");
+    small += std::string(g ? "," : "") + "0.1";
+  }
+  const auto input = write_file("genomes.csv", small + "\n" + huge + "\n");
+  const auto output = dir_ / "replay.csv";
+  const auto result = run("--eval " + input.string() + " --out " + output.string());
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.err, "serene_hardmaze: error: hardmaze: non-finite action for genome 1\n");
+  EXPECT_FALSE(std::filesystem::exists(output));
+}
+
 TEST_F(HardmazeBinary, ABadMapIsAOneLineError) {
   const auto not_a_map = write_file("maze.pbm", "P1\n8 8\n");
   expect_error("--map " + not_a_map.string() + " --budget 10 --out " + (dir_ / "run").string(), "P4");
