@@ -1,9 +1,11 @@
 #include "experiment/run_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/whole_number.hpp"
 
 namespace serene {
 
@@ -13,7 +15,7 @@ RunConfig default_run_config(const TaskBinding& task, const RankWorld& world) {
   RunConfig config;
   config.algorithm = default_algorithm_name();
   config.episode_steps = task.default_episode_steps;
-  config.threads = world.threads_per_rank();
+  config.threads = std::min(world.threads_per_rank(), kMaxThreads);
   config.ranks = world.size();
   return config;
 }
@@ -24,10 +26,15 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
     for (const std::string& n : algorithm_names()) names += (names.empty() ? "" : "|") + n;
     return names;
   }())->capture_default_str();
-  app.add_option("--budget", config.budget, "Evaluations to spend (the paper: 500000)")->capture_default_str();
-  app.add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")->capture_default_str();
+  app.add_option("--budget", config.budget, "Evaluations to spend (the paper: 500000)")
+      ->transform(whole_number_in(1L))
+      ->capture_default_str();
+  app.add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")
+      ->transform(whole_number_in<std::uint64_t>(0))
+      ->capture_default_str();
   app.add_option("--threads", config.threads,
                  "Threads that evaluate a batch, per MPI rank (default: all cores, shared among the ranks of a node)")
+      ->transform(whole_number_in(1, kMaxThreads))
       ->capture_default_str();
   app.add_option("--out", config.out,
                  "Run folder (experiment) or results CSV (with --eval); required but with --resume");
@@ -35,33 +42,42 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   app.add_flag("--quiet", config.quiet, "No progress line and no closing line; errors are still printed");
   app.add_option("--eval", config.eval,
                  "Replay mode: evaluate the genomes of this CSV (one per row, genes only, optional header)");
-  app.add_option("--episode-steps", config.episode_steps, "Steps of an episode")->capture_default_str();
+  app.add_option("--episode-steps", config.episode_steps, "Steps of an episode")
+      ->transform(whole_number_in(1))
+      ->capture_default_str();
   app.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
+      ->transform(whole_number_in(1L))
       ->capture_default_str();
   app.add_option("--checkpoint-every", config.checkpoint_every,
                  "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
-      ->check(CLI::PositiveNumber);
+      ->transform(whole_number_in(1L));
   app.add_option("--resume", config.resume,
                  "Continue the run in this folder from its checkpoint, with its own settings "
                  "(--threads may change; other flags given must agree)");
   AlgorithmSettings& search = config.search;
   app.add_option("--pop-size", search.population, "Population size M (RND: genomes per generation)")
+      ->transform(whole_number_in(1))
       ->capture_default_str();
   app.add_option("--offspring-per-parent", search.offspring_per_parent, "Offspring per parent m")
+      ->transform(whole_number_in(1))
       ->capture_default_str();
   app.add_option("--sigma", search.sigma, "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
       ->capture_default_str();
   app.add_option("--archive-additions", search.archive_additions,
                  "Policies added to the novelty archive per generation N_Q")
+      ->transform(whole_number_in(0))
       ->capture_default_str();
-  app.add_option("--novelty-k", search.novelty_k, "Nearest neighbours k of the novelty")->capture_default_str();
+  app.add_option("--novelty-k", search.novelty_k, "Nearest neighbours k of the novelty")
+      ->transform(whole_number_in(1))
+      ->capture_default_str();
   for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(app, config.own);
   if (task.add_options) task.add_options(app, config.own);
 }
 
 void check_run_config(const RunConfig& config) {
   const auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
-  if (config.threads < 1) fail("--threads must be at least 1 (got " + std::to_string(config.threads) + ")");
+  if (config.threads < 1 || config.threads > kMaxThreads)
+    fail("--threads must be in 1.." + std::to_string(kMaxThreads) + " (got " + std::to_string(config.threads) + ")");
   if (config.episode_steps < 1)
     fail("--episode-steps must be at least 1 (got " + std::to_string(config.episode_steps) + ")");
   if (!config.eval.empty()) return;

@@ -13,6 +13,10 @@
 
 namespace serene {
 
+// More threads than this per rank only cost memory (a batch per thread) and
+// time; a fixed bound, so that every rank of an MPI run agrees on it.
+constexpr int kMaxThreads = 256;
+
 struct RunConfig {
   std::string algorithm;
   long budget = 500000;

@@ -129,6 +129,41 @@ TEST_F(RedarmBinary, BadFlagsAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "run"));
 }
 
+// A number that does not fit its flag is refused, not saturated or wrapped
+// (CLI11 alone would run --budget 99999999999999999999 for ever and read
+// --seed -1 as 2^64 - 1), with one short line naming the flag's range.
+TEST_F(RedarmBinary, NumbersOutsideTheirFlagsRangeAreRefused) {
+  const std::string out = " --out " + (dir_ / "run").string();
+  const std::string longs = "1..9223372036854775807", seeds = "0..18446744073709551615";
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"--budget 99999999999999999999", "--budget: must be a whole number in " + longs},
+      {"--budget 0", "--budget: must be a whole number in " + longs + " (got 0)"},
+      {"--seed -1", "--seed: must be a whole number in " + seeds + " (got -1)"},
+      {"--seed 99999999999999999999999", "--seed: must be a whole number in " + seeds},
+      {"--stagnation-window -1", "--stagnation-window: must be a whole number in " + seeds},
+      {"--checkpoint-every 0", "--checkpoint-every: must be a whole number in " + longs + " (got 0)"},
+      {"--threads 1000", "--threads: must be a whole number in 1..256 (got 1000)"},
+      {"--threads 0", "--threads: must be a whole number in 1..256 (got 0)"},
+      {"--episode-steps 2147483648", "--episode-steps: must be a whole number in 1..2147483647"},
+      {"--pop-size 1.5", "--pop-size: must be a whole number in 1..2147483647 (got 1.5)"},
+  };
+  for (const auto& [flags, message] : refused) {
+    expect_error(flags + out, message);
+    EXPECT_LT(run(flags + out).err.size(), 120u) << flags;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  // The edges of a range are accepted, and a leading zero is decimal, not octal.
+  const fs::path good = write_file("good.csv", constant_genome_row("0.3") + "\n");
+  const fs::path results = dir_ / "r.csv";
+  ASSERT_EQ(run("--eval " + good.string() + " --threads 256 --seed 18446744073709551615 --episode-steps 010 --out " +
+                results.string())
+                .exit_code,
+            0);
+  const fs::path ten = dir_ / "ten.csv";
+  ASSERT_EQ(run("--eval " + good.string() + " --episode-steps 10 --out " + ten.string()).exit_code, 0);
+  EXPECT_EQ(slurp(results), slurp(ten));
+}
+
 TEST_F(RedarmBinary, BadGenomeFilesAreOneLineErrors) {
   const std::string good_row = constant_genome_row("0.1");
   const fs::path out = dir_ / "results.csv";

@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/whole_number.hpp"
 #include "algorithms/bindings/named_values.hpp"
 #include "algorithms/cma_me.hpp"
 
@@ -21,8 +22,11 @@ AlgorithmBinding cma_me_binding() {
   binding.name = "cmame";
   binding.add_options = [](CLI::App& app, PluginSettings& own) {
     CmaMeSettings& cma_me = own.get<CmaMeSettings>();
-    app.add_option("--cmame-emitters", cma_me.emitters, "CMA-ME: optimizing emitters")->capture_default_str();
+    app.add_option("--cmame-emitters", cma_me.emitters, "CMA-ME: optimizing emitters")
+        ->transform(whole_number_in(1))
+        ->capture_default_str();
     app.add_option("--cmame-population", cma_me.population, "CMA-ME: population lambda of each emitter's CMA-ES")
+        ->transform(whole_number_in(2))
         ->capture_default_str();
     app.add_option("--cmame-sigma0", cma_me.sigma0, "CMA-ME: CMA-ES step size at each emitter (re)start")
         ->capture_default_str();

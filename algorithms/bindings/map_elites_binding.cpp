@@ -1,4 +1,5 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/whole_number.hpp"
 #include "algorithms/map_elites.hpp"
 
 namespace serene {
@@ -11,9 +12,11 @@ AlgorithmBinding map_elites_binding() {
   binding.add_options = [](CLI::App& app, PluginSettings& own) {
     MapElitesSettings& map_elites = own.get<MapElitesSettings>();
     app.add_option("--me-initial", map_elites.initial, "ME and CMA-ME: random N(0, 1) genomes that seed the grid")
+        ->transform(whole_number_in(1))
         ->capture_default_str();
     app.add_option("--me-batch", map_elites.batch,
                    "ME: children per batch, each a --sigma mutation of a uniformly drawn elite")
+        ->transform(whole_number_in(1))
         ->capture_default_str();
   };
   binding.check = [](const PluginSettings& own) {

@@ -1,4 +1,5 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/whole_number.hpp"
 #include "algorithms/bindings/named_values.hpp"
 #include "algorithms/serene.hpp"
 #include "algorithms/stagnation.hpp"
@@ -24,14 +25,18 @@ AlgorithmBinding serene_binding() {
   binding.add_options = [](CLI::App& app, PluginSettings& own) {
     SereneSettings& serene = own.get<SereneSettings>();
     app.add_option("--chunk-size", serene.chunk, "SERENE: evaluations K of one exploration or exploitation phase")
+        ->transform(whole_number_in(3L))
         ->capture_default_str();
     app.add_option("--emitter-pop-size", serene.emitter_population, "SERENE: emitter population M_E")
+        ->transform(whole_number_in(1))
         ->capture_default_str();
     app.add_option("--bootstrap-generations", serene.bootstrap_generations,
                    "SERENE: generations lambda of an emitter's bootstrap, the initial population included")
+        ->transform(whole_number_in(2))
         ->capture_default_str();
     app.add_option("--stagnation-window", serene.stagnation_window,
                    "SERENE: generations B of an emitter's stagnation window; 0: 120 + 20 n / M_E (n: genome size)")
+        ->transform(whole_number_in<std::size_t>(0))
         ->capture_default_str();
     add_named_option(app, "--novelty-exclusion", serene.novelty_exclusion, kExclusions,
                      "SERENE: novelty of a point outside the reference set; identity: all its neighbours count "
