@@ -179,6 +179,29 @@ TEST_F(RedarmBinary, BadGenomeFilesAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A first row is a header only if no cell of it is a number: a typo in the
+// first genome is an error, not a header that drops the genome.
+TEST_F(RedarmBinary, OnlyARowWithoutNumbersIsAHeader) {
+  const std::string good_row = constant_genome_row("0.1");
+  std::string names = "g0";
+  for (int g = 1; g < 228; ++g) names += ",g" + std::to_string(g);
+  const fs::path out = dir_ / "results.csv";
+  const auto replayed_rows = [&](const std::string& name, const std::string& text) {
+    const Result result = run("--eval " + write_file(name, text).string() + " --overwrite --out " + out.string());
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return read_csv(out.string()).size() - 1;
+  };
+  EXPECT_EQ(replayed_rows("named.csv", names + "\n" + good_row + "\n" + good_row + "\n"), 2u);
+  EXPECT_EQ(replayed_rows("words.csv", constant_genome_row("gene") + "\n" + good_row + "\n"), 1u);
+  EXPECT_EQ(replayed_rows("bare.csv", good_row + "\n" + good_row + "\n"), 2u);
+  // A byte order mark (spreadsheet exports) before a header or before a genome.
+  EXPECT_EQ(replayed_rows("bom_named.csv", "\xEF\xBB\xBF" + names + "\n" + good_row + "\n"), 1u);
+  EXPECT_EQ(replayed_rows("bom_bare.csv", "\xEF\xBB\xBF" + good_row + "\n" + good_row + "\n"), 2u);
+  const fs::path typo = write_file("typo.csv", "0.1x" + good_row.substr(3) + "\n" + good_row + "\n");
+  expect_error("--eval " + typo.string() + " --overwrite --out " + out.string(),
+               "typo.csv:1: gene 0 is not a number: '0.1x'");
+}
+
 TEST_F(RedarmBinary, EarlierResultsAreNeverOverwrittenByMistake) {
   const fs::path run_dir = dir_ / "earlier";
   fs::create_directories(run_dir);
