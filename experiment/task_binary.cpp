@@ -22,9 +22,23 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
+// Bad input, found before any work: exit code 2 (a failure while running: 1).
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// What `check` throws (a bad setting, map or genome file, an --out that must
+// not be written) is bad input.
+template <class Check>
+auto as_usage_error(Check&& check) {
+  try {
+    return check();
+  } catch (const std::runtime_error& error) {
+    throw UsageError(error.what());
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+}
 
 // Writes metrics.csv at most every few seconds while a run goes on, so a
 // long run that dies still leaves its curve so far.
@@ -64,8 +78,9 @@ json row_json(const MetricsRow& row) {
 }
 
 int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& evaluator) {
-  check_output_file(config.out, config.overwrite);
-  const GenomeMatrix genomes = read_genome_file(config.eval, evaluator.problem().genome_size);
+  as_usage_error([&] { check_output_file(config.out, config.overwrite); });
+  const GenomeMatrix genomes =
+      as_usage_error([&] { return read_genome_file(config.eval, evaluator.problem().genome_size); });
   Evaluations results;
   evaluator.evaluate(genomes, results);
   write_file_atomically(config.out, replay_csv(results, evaluator.final_state_columns()));
@@ -123,10 +138,11 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
       std::cout << program << ": " << config.out << " holds a finished run (summary.json); nothing to resume\n";
       return 0;
     }
-    prepare_output_dir(config.out, /*overwrite=*/true);  // proves it writable, removes nothing
+    // Proves it writable, removes nothing.
+    as_usage_error([&] { prepare_output_dir(config.out, /*overwrite=*/true); });
     remove_abandoned_temporaries(config.out);
   } else {
-    prepare_output_dir(config.out, config.overwrite);
+    as_usage_error([&] { prepare_output_dir(config.out, config.overwrite); });
     // What an earlier run left must not make this one look finished or resumable.
     std::error_code ignored;
     fs::remove(dir / "summary.json", ignored);
@@ -313,17 +329,10 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
   try {
     std::optional<Checkpoint> resumed;
     if (!config.resume.empty()) resumed = prepare_resume(app, config, task, command_line);
-    try {
-      check_run_config(config);
-    } catch (const std::invalid_argument& error) {
-      throw UsageError(error.what());
-    }
-    std::unique_ptr<BatchEvaluator> evaluator;
-    try {
-      evaluator = task.make_evaluator(TaskRuntime{config.threads, config.episode_steps, config.search.seed}, config.own);
-    } catch (const std::invalid_argument& error) {
-      throw UsageError(error.what());
-    }
+    as_usage_error([&] { check_run_config(config); });
+    const std::unique_ptr<BatchEvaluator> evaluator = as_usage_error([&] {
+      return task.make_evaluator(TaskRuntime{config.threads, config.episode_steps, config.search.seed}, config.own);
+    });
     if (!world.is_root()) {
       world.serve(evaluator.get(), "");
       return 0;

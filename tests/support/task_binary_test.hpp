@@ -64,11 +64,11 @@ class TaskBinaryTest : public ::testing::Test {
     return result;
   }
 
-  // A bad invocation: non-zero exit and exactly one line on stderr naming `what`.
+  // Bad input: exit code 2 and exactly one line on stderr naming `what`.
   void expect_error(const std::string& arguments, const std::string& what) const {
     SCOPED_TRACE(arguments);
     const Result result = run(arguments);
-    EXPECT_NE(result.exit_code, 0);
+    EXPECT_EQ(result.exit_code, 2);
     EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
     EXPECT_EQ(result.err.rfind(program_ + ": error: ", 0), 0u) << result.err;
     EXPECT_NE(result.err.find(what), std::string::npos) << result.err;
