@@ -131,6 +131,41 @@ TEST_F(RedarmBinary, BadFlagsAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(dir_ / "run"));
 }
 
+// A number that does not fit its flag is refused, not saturated or wrapped
+// (CLI11 alone would run --budget 99999999999999999999 for ever and read
+// --seed -1 as 2^64 - 1), with one short line naming the flag's range.
+TEST_F(RedarmBinary, NumbersOutsideTheirFlagsRangeAreRefused) {
+  const std::string out = " --out " + (dir_ / "run").string();
+  const std::string longs = "1..9223372036854775807", seeds = "0..18446744073709551615";
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"--budget 99999999999999999999", "--budget: must be a whole number in " + longs},
+      {"--budget 0", "--budget: must be a whole number in " + longs + " (got 0)"},
+      {"--seed -1", "--seed: must be a whole number in " + seeds + " (got -1)"},
+      {"--seed 99999999999999999999999", "--seed: must be a whole number in " + seeds},
+      {"--stagnation-window -1", "--stagnation-window: must be a whole number in " + seeds},
+      {"--checkpoint-every 0", "--checkpoint-every: must be a whole number in " + longs + " (got 0)"},
+      {"--threads 1000", "--threads: must be a whole number in 1..256 (got 1000)"},
+      {"--threads 0", "--threads: must be a whole number in 1..256 (got 0)"},
+      {"--episode-steps 2147483648", "--episode-steps: must be a whole number in 1..2147483647"},
+      {"--pop-size 1.5", "--pop-size: must be a whole number in 1..2147483647 (got 1.5)"},
+  };
+  for (const auto& [flags, message] : refused) {
+    expect_error(flags + out, message);
+    EXPECT_LT(run(flags + out).err.size(), 120u) << flags;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  // The edges of a range are accepted, and a leading zero is decimal, not octal.
+  const fs::path good = write_file("good.csv", constant_genome_row("0.3") + "\n");
+  const fs::path results = dir_ / "r.csv";
+  ASSERT_EQ(run("--eval " + good.string() + " --threads 256 --seed 18446744073709551615 --episode-steps 010 --out " +
+                results.string())
+                .exit_code,
+            0);
+  const fs::path ten = dir_ / "ten.csv";
+  ASSERT_EQ(run("--eval " + good.string() + " --episode-steps 10 --out " + ten.string()).exit_code, 0);
+  EXPECT_EQ(slurp(results), slurp(ten));
+}
+
 TEST_F(RedarmBinary, BadGenomeFilesAreOneLineErrors) {
   const std::string good_row = constant_genome_row("0.1");
   const fs::path out = dir_ / "results.csv";
@@ -144,6 +179,29 @@ TEST_F(RedarmBinary, BadGenomeFilesAreOneLineErrors) {
   expect_error("--eval " + word.string() + " --out " + out.string(), "word.csv:2: gene 0 is not a number");
   expect_error("--eval " + (dir_ / "missing.csv").string() + " --out " + out.string(), "cannot read");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A first row is a header only if no cell of it is a number: a typo in the
+// first genome is an error, not a header that drops the genome.
+TEST_F(RedarmBinary, OnlyARowWithoutNumbersIsAHeader) {
+  const std::string good_row = constant_genome_row("0.1");
+  std::string names = "g0";
+  for (int g = 1; g < 228; ++g) names += ",g" + std::to_string(g);
+  const fs::path out = dir_ / "results.csv";
+  const auto replayed_rows = [&](const std::string& name, const std::string& text) {
+    const Result result = run("--eval " + write_file(name, text).string() + " --overwrite --out " + out.string());
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return read_csv(out.string()).size() - 1;
+  };
+  EXPECT_EQ(replayed_rows("named.csv", names + "\n" + good_row + "\n" + good_row + "\n"), 2u);
+  EXPECT_EQ(replayed_rows("words.csv", constant_genome_row("gene") + "\n" + good_row + "\n"), 1u);
+  EXPECT_EQ(replayed_rows("bare.csv", good_row + "\n" + good_row + "\n"), 2u);
+  // A byte order mark (spreadsheet exports) before a header or before a genome.
+  EXPECT_EQ(replayed_rows("bom_named.csv", "\xEF\xBB\xBF" + names + "\n" + good_row + "\n"), 1u);
+  EXPECT_EQ(replayed_rows("bom_bare.csv", "\xEF\xBB\xBF" + good_row + "\n" + good_row + "\n"), 2u);
+  const fs::path typo = write_file("typo.csv", "0.1x" + good_row.substr(3) + "\n" + good_row + "\n");
+  expect_error("--eval " + typo.string() + " --overwrite --out " + out.string(),
+               "typo.csv:1: gene 0 is not a number: '0.1x'");
 }
 
 TEST_F(RedarmBinary, EarlierResultsAreNeverOverwrittenByMistake) {
