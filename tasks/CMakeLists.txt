@@ -1,7 +1,8 @@
-add_subdirectory(curling)
-add_subdirectory(hardmaze)
-add_subdirectory(redarm)
-# The ant maze needs MuJoCo (SERENE_WITH_MUJOCO).
-if(mujoco_FOUND)
-  add_subdirectory(antmaze)
-endif()
+# Every folder here with a CMakeLists.txt is a task: adding one needs no line here.
+# A task that needs an optional package (the ant maze: MuJoCo) returns early without it.
+file(GLOB task_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS task_dirs)
+  if(EXISTS "${dir}/CMakeLists.txt")
+    add_subdirectory("${dir}")
+  endif()
+endforeach()

@@ -4,18 +4,25 @@
 
 namespace serene {
 
-// Each defined in its <algorithm>_binding.cpp.
-AlgorithmBinding novelty_search_binding();
-AlgorithmBinding random_search_binding();
-AlgorithmBinding serene_binding();
-AlgorithmBinding nsga2_binding();
-AlgorithmBinding map_elites_binding();
-AlgorithmBinding cma_me_binding();
+// Every algorithm, in the order --algo lists them: X(x) stands for the
+// binding x_binding(), defined in x_binding.cpp. Adding an algorithm is one
+// entry here.
+#define SERENE_ALGORITHMS(X) \
+  X(novelty_search)          \
+  X(random_search)           \
+  X(serene)                  \
+  X(nsga2)                   \
+  X(map_elites)              \
+  X(cma_me)
+
+#define SERENE_DECLARE_BINDING(x) AlgorithmBinding x##_binding();
+SERENE_ALGORITHMS(SERENE_DECLARE_BINDING)
+#undef SERENE_DECLARE_BINDING
 
 const std::vector<AlgorithmBinding>& algorithm_bindings() {
-  static const std::vector<AlgorithmBinding> bindings = {novelty_search_binding(), random_search_binding(),
-                                                         serene_binding(),         nsga2_binding(),
-                                                         map_elites_binding(),     cma_me_binding()};
+#define SERENE_BINDING(x) x##_binding(),
+  static const std::vector<AlgorithmBinding> bindings = {SERENE_ALGORITHMS(SERENE_BINDING)};
+#undef SERENE_BINDING
   return bindings;
 }
 

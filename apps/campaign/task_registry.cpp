@@ -2,14 +2,22 @@
 
 #include <stdexcept>
 
-#include "tasks/curling/curling_binding.hpp"
-#include "tasks/hardmaze/hardmaze_binding.hpp"
-#include "tasks/redarm/redarm_binding.hpp"
-#ifdef SERENE_WITH_ANTMAZE
-#include "tasks/antmaze/antmaze_binding.hpp"
-#endif
-
 namespace serene {
+
+// The tasks every build has, in the order --tasks lists them: X(x) stands for
+// the binding x_binding(), defined in tasks/x/x_binding.cpp. Adding a task is
+// one entry here. The ant maze, built only with MuJoCo, comes last.
+#define SERENE_TASKS(X) \
+  X(redarm)             \
+  X(hardmaze)           \
+  X(curling)
+
+#define SERENE_DECLARE_BINDING(x) TaskBinding x##_binding();
+SERENE_TASKS(SERENE_DECLARE_BINDING)
+#ifdef SERENE_WITH_ANTMAZE
+SERENE_DECLARE_BINDING(antmaze)
+#endif
+#undef SERENE_DECLARE_BINDING
 
 namespace {
 
@@ -18,18 +26,17 @@ struct TaskEntry {
   TaskBinding (*binding)();  // null: not built here
 };
 
-// Every task of the project, in the order --tasks lists them.
 const std::vector<TaskEntry>& task_entries() {
+#define SERENE_ENTRY(x) {#x, x##_binding},
   static const std::vector<TaskEntry> entries = {
-      {"redarm", redarm_binding},
-      {"hardmaze", hardmaze_binding},
-      {"curling", curling_binding},
+      SERENE_TASKS(SERENE_ENTRY)
 #ifdef SERENE_WITH_ANTMAZE
-      {"antmaze", antmaze_binding},
+      SERENE_ENTRY(antmaze)
 #else
       {"antmaze", nullptr},  // needs MuJoCo
 #endif
   };
+#undef SERENE_ENTRY
   return entries;
 }
 

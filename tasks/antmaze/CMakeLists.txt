@@ -1,3 +1,8 @@
+# The ant maze needs MuJoCo (SERENE_WITH_MUJOCO): without it, no target here.
+if(NOT mujoco_FOUND)
+  return()
+endif()
+
 # Debian's mujoco::mujoco also names /usr/include/libqhull_r/, a folder that
 # none of its dependencies installs and that CMake refuses when it is missing.
 get_target_property(mujoco_include_dirs mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
