@@ -13,6 +13,7 @@
 //
 // and its scoring, a function of the batch once the episode is over.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -117,12 +118,10 @@ class EpisodeRunner {
     for (int step = 0; step < settings_.episode_steps && !moving.empty(); ++step) {
       controller_.forward_batch(moving_genomes.data(), genome_size, moving.size(), observations.data(),
                                 actions.data(), scratch.data());
+      check_actions(actions.data(), moving, begin);
       std::size_t kept = 0;
       for (std::size_t k = 0; k < moving.size(); ++k) {
         const std::size_t i = moving[k];
-        // Finite genes far out of the search range can overflow the network's
-        // sums to NaN: stopped here, before the physics turns it into an index.
-        check_finite("action", begin + i, &actions[k * outputs], outputs);
         batch.step(i, &actions[k * outputs]);
         if (batch.settled(i)) continue;
         batch.observe(i, &observations[kept * inputs]);
@@ -131,6 +130,18 @@ class EpisodeRunner {
       }
       moving.resize(kept);
     }
+  }
+
+  // Finite genes far out of the search range can overflow the network's sums
+  // to NaN: the step stops here, before the physics turns one into an index.
+  // One pass over the step's actions; the first non-finite individual names the error.
+  void check_actions(const double* actions, const std::vector<std::size_t>& moving, std::size_t begin) const {
+    const std::size_t outputs = controller_.shape().outputs, values = moving.size() * outputs;
+    bool finite = true;
+    for (std::size_t v = 0; v < values; ++v) finite &= std::isfinite(actions[v]);
+    if (finite) return;
+    for (std::size_t k = 0; k < moving.size(); ++k)
+      check_finite("action", begin + moving[k], actions + k * outputs, outputs);
   }
 
   Controller controller_;
