@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libmujoco-dev
   libopenmpi-dev openmpi-bin
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-scipy
 )
 
 missing=()

@@ -26,8 +26,8 @@ import os
 import sys
 
 from serene_plots import draw_task, legend, plt, save, scatter_archives
-from serene_results import (curve_mean_std, mean_std, read_json, read_run, summary_csv, summary_markdown,
-                            summary_rows, write_atomically)
+from serene_results import (budget_shares, budget_shares_by_phase, curve_mean_std, mean_std, read_campaign,
+                            summary_csv, summary_markdown, summary_rows, write_atomically)
 
 FORMATS = ("png", "pdf")
 # The metrics.csv columns each --metric plots: coverage, and area %d's max reward.
@@ -35,21 +35,6 @@ METRICS = {
     "paper": ("coverage_exploration", "max_reward_archive_area_%d"),
     "all-evaluations": ("coverage", "max_reward_area_%d"),
 }
-
-
-def read_campaign(folder):
-    """campaign.json's grid and the complete runs: {(task, algorithm): [run, ...]} in seed order."""
-    grid = read_json(os.path.join(folder, "campaign.json"))
-    runs, missing = {}, []
-    for task in grid["tasks"]:
-        for algorithm in grid["algorithms"]:
-            for seed in grid["seeds"]:
-                path = os.path.join(folder, task, algorithm, "seed_%d" % seed)
-                if os.path.exists(os.path.join(path, "summary.json")):
-                    runs.setdefault((task, algorithm), []).append(read_run(path))
-                else:
-                    missing.append(path)
-    return grid, runs, missing
 
 
 def colour(grid, algorithm):
@@ -108,22 +93,6 @@ def plot_max_reward(grid, runs, out, metric):
         row[0].set_ylabel("max reward")
         row[0].legend(fontsize=8)
     return save(fig, out, "max_reward", FORMATS)
-
-
-def budget_shares(run, areas):
-    """Shares of a run's evaluations: unrewarded, then rewarded in each area (docs/spec.md §5)."""
-    s = run["summary"]
-    return [s["evals_exploration"] / s["evaluations"]] + [s["evals_per_area"][a] / s["evaluations"] for a in range(areas)]
-
-
-def budget_shares_by_phase(run, areas):
-    """SERENE's shares as the released code counted them: the exploration phase, then every
-    emitter evaluation (bootstrap and emitter steps) under its ancestor's area."""
-    s = run["summary"]
-    per_area = [0.0] * areas
-    for emitter in run["emitters"]:
-        per_area[int(emitter["area"])] += float(emitter["evaluations"])
-    return [s["evals_per_phase"]["exploration"] / s["evaluations"]] + [e / s["evaluations"] for e in per_area]
 
 
 def plot_budget_split(grid, runs, out):

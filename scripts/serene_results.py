@@ -1,6 +1,6 @@
 """Reading the folders the serene binaries write, and their statistics.
 
-Shared by plot_runs.py, summarize_runs.py and plot_campaign.py; needs no
+Shared by plot_runs.py, summarize_runs.py, plot_campaign.py and paper_claims.py; needs no
 matplotlib. A run folder holds config.json, metrics.csv, the *_archive.csv
 files and, once finished, summary.json (docs/cli.md, "Run folder").
 """
@@ -37,6 +37,37 @@ def read_run(path):
         "summary": read_json(summary_path) if os.path.exists(summary_path) else None,
         "label": "%s %s (seed %s)" % (config["task"], config["algorithm"], config["seed"]),
     }
+
+
+def read_campaign(folder):
+    """campaign.json's grid and the complete runs: {(task, algorithm): [run, ...]} in seed order."""
+    grid = read_json(os.path.join(folder, "campaign.json"))
+    runs, missing = {}, []
+    for task in grid["tasks"]:
+        for algorithm in grid["algorithms"]:
+            for seed in grid["seeds"]:
+                path = os.path.join(folder, task, algorithm, "seed_%d" % seed)
+                if os.path.exists(os.path.join(path, "summary.json")):
+                    runs.setdefault((task, algorithm), []).append(read_run(path))
+                else:
+                    missing.append(path)
+    return grid, runs, missing
+
+
+def budget_shares(run, areas):
+    """Shares of a run's evaluations: unrewarded, then rewarded in each area (docs/spec.md §5)."""
+    s = run["summary"]
+    return [s["evals_exploration"] / s["evaluations"]] + [s["evals_per_area"][a] / s["evaluations"] for a in range(areas)]
+
+
+def budget_shares_by_phase(run, areas):
+    """SERENE's shares as the released code counted them: the exploration phase, then every
+    emitter evaluation (bootstrap and emitter steps) under its ancestor's area."""
+    s = run["summary"]
+    per_area = [0.0] * areas
+    for emitter in run["emitters"]:
+        per_area[int(emitter["area"])] += float(emitter["evaluations"])
+    return [s["evals_per_phase"]["exploration"] / s["evaluations"]] + [e / s["evaluations"] for e in per_area]
 
 
 def column(rows, name):
