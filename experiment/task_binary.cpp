@@ -83,12 +83,12 @@ json row_json(const MetricsRow& row) {
 }
 
 int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& evaluator) {
-  as_usage_error([&] { check_output_file(config.out, config.overwrite); });
+  const std::string out = as_usage_error([&] { return check_output_file(config.out, config.overwrite); });
   const GenomeMatrix genomes =
       as_usage_error([&] { return read_genome_file(config.eval, evaluator.problem().genome_size); });
   Evaluations results;
   evaluator.evaluate(genomes, results);
-  write_file_atomically(config.out, replay_csv(results, evaluator.final_state_columns()));
+  write_file_atomically(out, replay_csv(results, evaluator.final_state_columns()));
   if (!config.quiet)
     std::cout << "serene_" << task.name << ": replayed " << genomes.rows() << " genomes into " << config.out << '\n';
   return 0;
@@ -148,10 +148,8 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
     remove_abandoned_temporaries(config.out);
   } else {
     as_usage_error([&] { prepare_output_dir(config.out, config.overwrite); });
-    // What an earlier run left must not make this one look finished or resumable.
-    std::error_code ignored;
-    fs::remove(dir / "summary.json", ignored);
-    fs::remove(dir / kCheckpointFileName, ignored);
+    // The commit point of --overwrite: the earlier run goes, this one's config.json replaces its.
+    remove_earlier_run(config.out);
     write_file_atomically((dir / "config.json").string(), record.dump(2) + "\n");
   }
 
