@@ -2,6 +2,7 @@ add_library(serene_task_hardmaze STATIC
   hardmaze_evaluator.cpp
   maze_batch.cpp
   maze_map.cpp
+  maze_map_file.cpp
   pbm_image.cpp
   robot_motion.cpp
 )

@@ -1,6 +1,7 @@
 #include "tasks/hardmaze/hardmaze_binding.hpp"
 
 #include "tasks/hardmaze/hardmaze_evaluator.hpp"
+#include "tasks/hardmaze/maze_map_file.hpp"
 
 namespace serene {
 
@@ -33,9 +34,8 @@ TaskBinding hardmaze_binding() {
     hardmaze::HardmazeSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
-    auto map = std::make_shared<const hardmaze::MazeMap>(hardmaze::read_pbm(own.value<HardmazeFlags>().map_path),
-                                                         hardmaze::kWorldSize);
-    return std::unique_ptr<BatchEvaluator>(new hardmaze::HardmazeEvaluator(map, settings));
+    return std::unique_ptr<BatchEvaluator>(
+        new hardmaze::HardmazeEvaluator(hardmaze::read_maze_map(own.value<HardmazeFlags>().map_path), settings));
   };
   return task;
 }

@@ -10,6 +10,7 @@
 namespace serene::hardmaze {
 
 constexpr float kWorldSize = 600.0f;
+constexpr int kMapPixels = 200;  // the maze bitmap is 200 x 200 pixels over the world
 constexpr float kRobotRadius = 10.0f;
 constexpr float kWheelBase = 2 * kRobotRadius;
 constexpr float kStartX = 60.0f;

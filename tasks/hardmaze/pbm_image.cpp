@@ -1,6 +1,7 @@
 #include "tasks/hardmaze/pbm_image.hpp"
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -8,6 +9,11 @@
 namespace serene::hardmaze {
 
 namespace {
+
+namespace fs = std::filesystem;
+
+// 64 MiB: a 23 000 x 23 000 image, far past any maze.
+constexpr std::uintmax_t kMaxPbmBytes = std::uintmax_t{1} << 26;
 
 class HeaderReader {
  public:
@@ -38,8 +44,8 @@ class HeaderReader {
  private:
   void skip_space_and_comments() {
     while (pos_ < bytes_.size()) {
-      if (bytes_[pos_] == '#') {
-        while (pos_ < bytes_.size() && bytes_[pos_] != '\n') ++pos_;
+      if (bytes_[pos_] == '#') {  // to the end of the line, CR or LF
+        while (pos_ < bytes_.size() && bytes_[pos_] != '\n' && bytes_[pos_] != '\r') ++pos_;
       } else if (std::isspace(static_cast<unsigned char>(bytes_[pos_]))) {
         ++pos_;
       } else {
@@ -57,14 +63,29 @@ class HeaderReader {
 PbmImage parse_pbm(const std::string& bytes, const std::string& source) {
   HeaderReader header(bytes, source);
   if (bytes.compare(0, 2, "P4") != 0) header.fail("the file does not start with P4");
+  if (bytes.size() == 2 || !(std::isspace(static_cast<unsigned char>(bytes[2])) || bytes[2] == '#'))
+    header.fail("the magic P4 is not followed by whitespace");
   PbmImage image;
   image.width = header.number("width");
   image.height = header.number("height");
   const std::size_t start = header.raster_start();
   const std::size_t row_bytes = (static_cast<std::size_t>(image.width) + 7) / 8;
-  if (bytes.size() < start + row_bytes * image.height)
-    header.fail("raster truncated: expected " + std::to_string(row_bytes * image.height) + " bytes, found " +
+  const std::size_t raster_bytes = row_bytes * image.height;
+  if (bytes.size() < start + raster_bytes)
+    header.fail("raster truncated: expected " + std::to_string(raster_bytes) + " bytes, found " +
                 std::to_string(bytes.size() > start ? bytes.size() - start : 0));
+  // One image, exactly: bytes past the raster mean that it starts where the
+  // writer did not put it.
+  if (bytes.size() > start + raster_bytes) {
+    const std::size_t extra_bytes = bytes.size() - start - raster_bytes;
+    const std::string extra =
+        std::to_string(extra_bytes) + (extra_bytes == 1 ? " byte" : " bytes") + " after the raster";
+    if (bytes[start - 1] == '\r' && bytes[start] == '\n')
+      header.fail("the header ends with CR LF, but only one whitespace character may end it (DOS line ends?): " +
+                  extra);
+    if (bytes[start] == '#') header.fail("a comment between the height and the raster: " + extra);
+    header.fail(extra);
+  }
   image.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
@@ -75,6 +96,12 @@ PbmImage parse_pbm(const std::string& bytes, const std::string& source) {
 }
 
 PbmImage read_pbm(const std::string& path) {
+  // Opening a FIFO would wait for a writer; a device may never end.
+  std::error_code error;
+  if (fs::exists(path, error) && !fs::is_regular_file(path, error))
+    throw std::runtime_error("cannot read map " + path + ": not a regular file");
+  if (fs::exists(path, error) && fs::file_size(path, error) > kMaxPbmBytes)
+    throw std::runtime_error("map " + path + " is larger than " + std::to_string(kMaxPbmBytes >> 20) + " MiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read map " + path);
   std::ostringstream bytes;
