@@ -83,7 +83,7 @@ class EpisodeRunner {
   void run(const GenomeMatrix& genomes, std::size_t state_columns, Evaluations& out, const Score& score) {
     check_genome_size(settings_.task, genomes, controller_.genome_size());
     out.resize(genomes.rows(), state_columns);
-    const std::size_t tile_size = settings_.tile_size;
+    const std::size_t tile_size = even_tile_size(genomes.rows(), settings_.tile_size, settings_.threads);
     const bool per_tile = settings_.home == BatchHome::per_tile;
     const std::size_t homes = per_tile ? (genomes.rows() + tile_size - 1) / tile_size
                                        : static_cast<std::size_t>(std::max(settings_.threads, 1));

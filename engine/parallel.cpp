@@ -30,6 +30,12 @@ void parallel_for_tiles(std::size_t count, std::size_t tile_size, int threads,
   if (failure) std::rethrow_exception(failure);
 }
 
+std::size_t even_tile_size(std::size_t count, std::size_t max_tile, int threads) {
+  const std::size_t team = static_cast<std::size_t>(std::max(threads, 1));
+  if (count == 0 || count > team * max_tile) return max_tile;
+  return (count + team - 1) / team;
+}
+
 int tile_thread() { return omp_get_thread_num(); }
 
 }  // namespace serene

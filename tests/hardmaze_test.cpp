@@ -1,12 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "engine/random.hpp"
 #include "support/golden_csv.hpp"
 #include "support/thread_identity.hpp"
+#include "tasks/hardmaze/exact_divisor.hpp"
 #include "tasks/hardmaze/hardmaze_evaluator.hpp"
 #include "tasks/hardmaze/maze_batch.hpp"
 
@@ -280,6 +282,13 @@ TEST(MazeMap, LibfastsimsGridOfTheShippedMaze) {
   EXPECT_THROW(MazeMap(not_square, 600), std::runtime_error);
 }
 
+TEST(MazeMap, ToWorldIsLibfastsimsPixelToRealOverTheWholeGrid) {
+  const MazeMap& map = *golden_map();
+  for (int i = -MazeMap::kMargin; i < map.pixels() + MazeMap::kMargin; ++i)
+    ASSERT_EQ(map.to_world(i), static_cast<float>(static_cast<unsigned>(i)) / map.pixels_per_unit()) << i;
+  EXPECT_GT(map.to_world(-1), 1e9f);  // negative pixels wrap, as libfastsim's (unsigned) cast does
+}
+
 }  // namespace
 }  // namespace serene::hardmaze
 
@@ -328,6 +337,41 @@ TEST(MazeMap, RoundHalfAwayIsRoundf) {
   }
   for (float v : {0.5f, -0.5f, 1.5f, -2.5f, 0.49999997f, -0.49999997f, 8388607.5f, 8388608.0f, 0.0f, -0.0f})
     EXPECT_EQ(round_half_away(v), static_cast<int>(std::roundf(v))) << v;
+}
+
+}  // namespace
+}  // namespace serene::hardmaze
+
+namespace serene::hardmaze {
+namespace {
+
+TEST(ExactDivisor, MatchesDivisionOnEveryNumeratorTheLaserWalkMakes) {
+  // The walk divides major - 1 + 2 steps minor by 2 major, steps and minor in [0, major].
+  for (std::uint32_t major = 1; major <= 160; ++major) {
+    const ExactDivisor divisor(2 * major);
+    for (std::uint32_t minor = 0; minor <= major; ++minor)
+      for (std::uint32_t steps = 0; steps <= major; ++steps) {
+        const std::uint32_t n = major - 1 + 2 * steps * minor;
+        ASSERT_EQ(divisor.divide(n), n / (2 * major)) << n << " / " << 2 * major;
+      }
+  }
+}
+
+TEST(ExactDivisor, ExactUpToItsBoundAtTheQuotientsEdges) {
+  // Just below and at each multiple of the divisor, where a reciprocal that
+  // rounds the wrong way would be one off, up to n d < 2^32.
+  Random random(15);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const std::uint32_t d = 1 + static_cast<std::uint32_t>(random.below(5000));
+    const ExactDivisor divisor(d);
+    const std::uint64_t limit = ((std::uint64_t{1} << 32) - 1) / d;  // n * d < 2^32
+    for (int probe = 0; probe < 200; ++probe) {
+      const std::uint64_t q = random.below(limit / d + 1);
+      for (std::uint64_t n : {q * d, q * d + d - 1, q * d - (q > 0)})
+        if (n <= limit) ASSERT_EQ(divisor.divide(static_cast<std::uint32_t>(n)), n / d) << n << " / " << d;
+    }
+    ASSERT_EQ(divisor.divide(static_cast<std::uint32_t>(limit)), limit / d) << limit << " / " << d;
+  }
 }
 
 }  // namespace

@@ -23,6 +23,8 @@ MazeMap::MazeMap(const PbmImage& image, float world_size)
   // libfastsim's reader skips the raster's last byte: its 8 pixels read as free.
   for (int i = size_ - 8; i < size_; ++i) wall_[cell(i, size_ - 1)] = 0;
   compute_clearance();
+  for (int i = -kMargin; i < size_ + kMargin; ++i)
+    world_.push_back(static_cast<float>(static_cast<unsigned>(i)) / fx_);
 }
 
 void MazeMap::compute_clearance() {

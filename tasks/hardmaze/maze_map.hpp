@@ -32,8 +32,10 @@ class MazeMap {
   // libfastsim's real_to_pixel: (int) roundf(v * fx), a signed conversion
   // (what its (unsigned) cast does on x86-64 for negative values).
   int to_pixel(float v) const { return round_half_away(v * fx_); }
-  // libfastsim's pixel_to_real: (unsigned) i / fx in float.
-  float to_world(int i) const { return static_cast<float>(static_cast<unsigned>(i)) / fx_; }
+  // libfastsim's pixel_to_real: (unsigned) i / fx in float, for any pixel
+  // of the grid (-kMargin <= i < pixels() + kMargin). Kept in a table: every
+  // laser hit converts two, and a division is slow.
+  float to_world(int i) const { return world_[i + kMargin]; }
 
   // Wall at pixel (i, j)? Anything within kMargin pixels outside the map
   // reads as a wall; farther out is out of reach of every sensor.
@@ -58,6 +60,7 @@ class MazeMap {
   int stride_;
   std::vector<std::uint8_t> wall_;       // (size + 2 margin)^2, 1 = wall
   std::vector<std::uint8_t> clearance_;  // same cells
+  std::vector<float> world_;             // to_world of pixels -kMargin, -kMargin + 1, ...
 };
 
 }  // namespace serene::hardmaze

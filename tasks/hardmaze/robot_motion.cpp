@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "tasks/hardmaze/exact_divisor.hpp"
+
 namespace serene::hardmaze {
 
 float normalize_angle(float a) {
@@ -83,15 +85,21 @@ namespace {
 // axis (the longer one; y on ties) and minor axis. After i major steps it has
 // made m_i = floor((major + 2 i minor - 1) / (2 major)) minor steps and its
 // error term is e_i = major + 2 i minor - 2 major m_i, in (0, 2 major]: that
-// closed form lets the walk jump ahead.
+// closed form lets the walk jump ahead. Its division is exact by
+// ExactDivisor: the numerator is at most 2 major^2 + major - 1 and major, the
+// laser's reach in pixels, at most MazeMap::kMargin = 48; exact up to 1000.
 class LineWalk {
  public:
   LineWalk(const MazeMap& map, int x1, int y1, int x2, int y2)
-      : map_(map), x1_(x1), y1_(y1), sign_x_(x2 < x1 ? -1 : 1), sign_y_(y2 < y1 ? -1 : 1) {
-    const int dx = std::abs(x2 - x1), dy = std::abs(y2 - y1);
-    y_major_ = dy >= dx;
-    major_ = y_major_ ? dy : dx;
-    minor_ = y_major_ ? dx : dy;
+      : map_(map),
+        x1_(x1),
+        y1_(y1),
+        sign_x_(x2 < x1 ? -1 : 1),
+        sign_y_(y2 < y1 ? -1 : 1),
+        y_major_(std::abs(y2 - y1) >= std::abs(x2 - x1)),
+        major_(y_major_ ? std::abs(y2 - y1) : std::abs(x2 - x1)),
+        minor_(y_major_ ? std::abs(x2 - x1) : std::abs(y2 - y1)),
+        two_major_(std::max(2 * major_, 1)) {
     const std::ptrdiff_t step_x = sign_x_, step_y = sign_y_ * map.stride();
     major_offset_ = y_major_ ? step_y : step_x;
     minor_offset_ = y_major_ ? step_x : step_y;
@@ -124,7 +132,7 @@ class LineWalk {
   // Moves to the state after `steps` major steps without testing anything.
   void jump_to(int steps) {
     done_ = steps;
-    minor_done_ = (major_ + 2 * steps * minor_ - 1) / (2 * major_);
+    minor_done_ = static_cast<int>(two_major_.divide(static_cast<std::uint32_t>(major_ + 2 * steps * minor_ - 1)));
     error_ = major_ + 2 * steps * minor_ - 2 * major_ * minor_done_;
     cell_ = start_ + steps * major_offset_ + minor_done_ * minor_offset_;
   }
@@ -138,6 +146,7 @@ class LineWalk {
   int x1_, y1_, sign_x_, sign_y_;
   bool y_major_;
   int major_, minor_;
+  ExactDivisor two_major_;  // 2 major (1 for a line of no steps, which never jumps)
   std::ptrdiff_t major_offset_, minor_offset_;
   std::size_t start_, cell_;
   int done_ = 0, minor_done_ = 0, error_;
