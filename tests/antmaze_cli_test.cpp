@@ -8,10 +8,13 @@
 #include "support/golden_csv.hpp"
 #include "support/task_binary_test.hpp"
 #include "experiment/csv.hpp"
+#include "tasks/antmaze/ant_model.hpp"
 
 namespace serene {
 namespace {
 
+namespace fs = std::filesystem;
+using serene::testing::Result;
 using serene::testing::slurp;
 
 class AntmazeBinary : public serene::testing::TaskBinaryTest {
@@ -78,6 +81,41 @@ TEST_F(AntmazeBinary, ABadModelIsAOneLineError) {
   expect_error("--model " + ball.string() + " --budget 10 --out " + (dir_ / "run").string(), "8 motors");
   expect_error("--reset-noise maybe --budget 10 --out " + (dir_ / "run").string(), "--reset-noise");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
+}
+
+TEST_F(AntmazeBinary, AFatalMujocoErrorFailsItsRunAloneWithOneLine) {
+  // nstack 1000 overflows MuJoCo's stack within the first control steps.
+  std::string xml = slurp(antmaze::default_model_path());
+  const std::size_t stack = xml.find("nstack=\"100000\"");
+  ASSERT_NE(stack, std::string::npos);
+  xml.replace(stack, 15, "nstack=\"1000\"");
+  const fs::path model = write_file("small_stack.xml", xml);
+  const std::string run_flags = " --pop-size 2 --episode-steps 20 --model " + model.string();
+  const std::string expected = "antmaze: MuJoCo fatal error: Stack overflow";
+
+  // Alone: exit 1 (found while running), one line; nothing read from stdin,
+  // no MUJOCO_LOG.TXT in the working folder.
+  const Result alone = run_command("cd " + dir_.string() + " && " + binary_ + " --algo rnd --budget 4 --threads 2" +
+                                   run_flags + " --out " + (dir_ / "run").string());
+  EXPECT_EQ(alone.exit_code, 1);
+  EXPECT_EQ(alone.err, "serene_antmaze: error: " + expected + "\n");
+  EXPECT_EQ(alone.out.find("Press Enter"), std::string::npos) << alone.out;
+  EXPECT_FALSE(fs::exists(dir_ / "MUJOCO_LOG.TXT"));
+
+  // Two runs side by side in one campaign: each fails with its own line and
+  // the campaign lives on to report both.
+  const Result campaign = run_command("cd " + dir_.string() + " && " + SERENE_CAMPAIGN_BINARY +
+                                      " --tasks antmaze --algos rnd --seeds 1-2 --budget 4 --threads 2 --out " +
+                                      (dir_ / "campaign").string() + " --" + run_flags);
+  EXPECT_EQ(campaign.exit_code, 1);
+  EXPECT_EQ(serene::testing::occurrences(campaign.err, "serene_antmaze: error: " + expected + "\n"), 2u)
+      << campaign.err;
+  EXPECT_EQ(serene::testing::occurrences(campaign.out, "failed (exit 1)"), 2u) << campaign.out;
+  // Both runs were in flight: they end, and are listed, in either order.
+  EXPECT_NE(campaign.err.find("serene_campaign: error: failed: antmaze rnd seed "), std::string::npos) << campaign.err;
+  EXPECT_NE(campaign.err.find("(2 runs: 0 done, 0 skipped, 2 failed, 0 not started)"), std::string::npos)
+      << campaign.err;
+  EXPECT_FALSE(fs::exists(dir_ / "MUJOCO_LOG.TXT"));
 }
 
 }  // namespace

@@ -6,11 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <thread>
 
 #include "tasks/antmaze/ant_model.hpp"
 #include "tasks/antmaze/ant_simulator.hpp"
 #include "tasks/antmaze/antmaze_spec.hpp"
+#include "tasks/antmaze/mujoco_errors.hpp"
 
 namespace serene::antmaze {
 namespace {
@@ -192,6 +195,57 @@ TEST(AntModel, RejectsFilesThatAreNotTheAnt) {
   EXPECT_NE(error_of(ball.string()).find("expected 15 positions, 14 velocities and 8 motors, got 7, 6 and 0"),
             std::string::npos);
   std::filesystem::remove(ball);
+}
+
+// The shipped model with a stack of `nstack` numbers: too small (1000)
+// overflows within the first few control steps.
+std::string model_with_stack(int nstack) {
+  std::ifstream in(default_model_path());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::string shipped_stack = "nstack=\"100000\"";
+  const std::size_t at = xml.find(shipped_stack);
+  EXPECT_NE(at, std::string::npos);
+  xml.replace(at, shipped_stack.size(), "nstack=\"" + std::to_string(nstack) + "\"");
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("serene_ant_stack" + std::to_string(nstack) + "_" + std::to_string(getpid()) + ".xml");
+  std::ofstream(path) << xml;
+  return path.string();
+}
+
+// The torso's x after `steps` control steps of constant full actions.
+double torso_x_after(const AntModel& model, int steps) {
+  AntSimulator ant(model);
+  ant.reset(nullptr);
+  const double actions[kMotors] = {1, -1, 1, -1, 1, -1, 1, -1};
+  for (int s = 0; s < steps; ++s) ant.step(actions);
+  return ant.torso_x();
+}
+
+TEST(MujocoErrors, AFatalErrorThrowsOnItsThreadWhileAnotherSimulationGoesOn) {
+  const std::string small_stack = model_with_stack(1000);
+  const AntModel overflowing(small_stack);
+  const AntModel good(default_model_path());
+  const double alone = torso_x_after(good, 200);
+
+  std::string error;
+  double beside = 0, after_the_error = 0;
+  std::thread failing([&] {
+    try {
+      torso_x_after(overflowing, 200);
+    } catch (const MujocoError& fatal) {
+      error = fatal.what();
+    }
+    after_the_error = torso_x_after(good, 200);  // nothing of the error is left on this thread
+  });
+  std::thread other([&] { beside = torso_x_after(good, 200); });
+  failing.join();
+  other.join();
+  EXPECT_EQ(error, "antmaze: MuJoCo fatal error: Stack overflow");
+  EXPECT_EQ(beside, alone);  // bit for bit
+  EXPECT_EQ(after_the_error, alone);
+  std::filesystem::remove(small_stack);
 }
 
 }  // namespace

@@ -4,15 +4,11 @@
 #include <stdexcept>
 
 #include "tasks/antmaze/antmaze_spec.hpp"
+#include "tasks/antmaze/mujoco_errors.hpp"
 
 namespace serene::antmaze {
 
 namespace {
-
-// MuJoCo prints its warnings and appends them to MUJOCO_LOG.TXT in the
-// working directory. The simulator reads them from mjData::warning instead
-// and turns an unstable episode into an error.
-void ignore_warning(const char*) {}
 
 std::string one_line(std::string text) {
   std::replace(text.begin(), text.end(), '\n', ' ');
@@ -25,7 +21,7 @@ std::string one_line(std::string text) {
 const char* default_model_path() { return SERENE_ANTMAZE_MODEL; }
 
 AntModel::AntModel(const std::string& path) : model_(nullptr, mj_deleteModel) {
-  mju_user_warning = ignore_warning;
+  install_mujoco_handlers();
   char error[1024] = "";
   model_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
   if (!model_) throw std::runtime_error("cannot load ant model " + path + ": " + one_line(error));

@@ -3,22 +3,46 @@
 #include <stdexcept>
 
 #include "tasks/antmaze/antmaze_spec.hpp"
+#include "tasks/antmaze/mujoco_errors.hpp"
 
 namespace serene::antmaze {
 
+namespace {
+
+// What one call_mujoco() works on.
+struct EngineCall {
+  const mjModel* model;
+  mjData* data;
+  const ResetNoise* noise;
+};
+
+mjData* make_data(const mjModel* model) {
+  EngineCall call{model, nullptr, nullptr};
+  call_mujoco([](void* context) {
+    EngineCall& c = *static_cast<EngineCall*>(context);
+    c.data = mj_makeData(c.model);
+  }, &call);
+  return call.data;
+}
+
+}  // namespace
+
 AntSimulator::AntSimulator(const AntModel& model)
-    : model_(model.compiled()), data_(mj_makeData(model.compiled()), mj_deleteData) {
+    : model_(model.compiled()), data_(make_data(model.compiled()), mj_deleteData) {
   if (!data_) throw std::runtime_error("MuJoCo could not allocate the ant's simulation data");
 }
 
 void AntSimulator::reset(const ResetNoise* noise) {
-  mjData& d = *data_;
-  mj_resetData(model_, &d);
-  if (noise) {
-    for (int i = 0; i < kPositions; ++i) d.qpos[i] += noise->qpos[i];
-    for (int i = 0; i < kVelocities; ++i) d.qvel[i] += noise->qvel[i];
-  }
-  mj_forward(model_, &d);
+  EngineCall call{model_, data_.get(), noise};
+  call_mujoco([](void* context) {
+    const EngineCall& c = *static_cast<EngineCall*>(context);
+    mj_resetData(c.model, c.data);
+    if (c.noise) {
+      for (int i = 0; i < kPositions; ++i) c.data->qpos[i] += c.noise->qpos[i];
+      for (int i = 0; i < kVelocities; ++i) c.data->qvel[i] += c.noise->qvel[i];
+    }
+    mj_forward(c.model, c.data);
+  }, &call);
 }
 
 void AntSimulator::observe(double* observation) const {
@@ -30,9 +54,12 @@ void AntSimulator::observe(double* observation) const {
 }
 
 void AntSimulator::step(const double* actions) {
-  mjData& d = *data_;
-  for (int i = 0; i < kMotors; ++i) d.ctrl[i] = actions[i];
-  for (int k = 0; k < kFrameSkip; ++k) mj_step(model_, &d);
+  for (int i = 0; i < kMotors; ++i) data_->ctrl[i] = actions[i];
+  EngineCall call{model_, data_.get(), nullptr};
+  call_mujoco([](void* context) {
+    const EngineCall& c = *static_cast<EngineCall*>(context);
+    for (int k = 0; k < kFrameSkip; ++k) mj_step(c.model, c.data);
+  }, &call);
 }
 
 bool AntSimulator::diverged() const {

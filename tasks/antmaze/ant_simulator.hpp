@@ -1,6 +1,8 @@
 #pragma once
 // One ant episode at a time on its own mjData, reused from episode to episode
 // (mj_resetData, never reallocated). Each thread owns one; the model is shared.
+// Every call into MuJoCo throws MujocoError if MuJoCo meets a fatal error
+// (mujoco_errors.hpp).
 #include <mujoco/mujoco.h>
 
 #include <memory>
