@@ -1,5 +1,6 @@
 #include "experiment/checkpoint_file.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -166,6 +167,8 @@ Checkpoint decode_checkpoint(const std::string& bytes) {
   if (in.position() != bytes.size()) throw CheckpointError("is corrupt (bytes after the checksum)");
   if (static_cast<std::uint64_t>(checkpoint.journal.evaluations()) != evaluations)
     throw CheckpointError("is corrupt (its evaluation count disagrees with its journal)");
+  if (!(checkpoint.simulated_seconds >= 0) || !std::isfinite(checkpoint.simulated_seconds))
+    throw CheckpointError("is corrupt (its simulated seconds are not a finite time)");
   return checkpoint;
 }
 

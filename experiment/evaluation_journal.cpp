@@ -1,8 +1,12 @@
 #include "experiment/evaluation_journal.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
+#include "experiment/csv.hpp"
 #include "experiment/hash64.hpp"
 
 namespace serene {
@@ -44,6 +48,27 @@ bool EvaluationJournal::operator==(const EvaluationJournal& other) const {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
   };
   return same_bytes(bd_, other.bd_) && same_bytes(reward_, other.reward_) && same_bytes(area_, other.area_);
+}
+
+void check_journal_outcomes(const EvaluationJournal& journal, const ProblemInfo& problem, long budget) {
+  const auto refuse = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (journal.evaluations() > budget)
+    refuse("it journals " + std::to_string(journal.evaluations()) + " evaluations, more than the budget of " +
+           std::to_string(budget));
+  for (std::size_t b = 0; b < journal.batches(); ++b)
+    if (journal.batch(b).size == 0) refuse("batch " + std::to_string(b) + " is empty");
+  for (std::size_t i = 0; i < journal.reward().size(); ++i) {
+    const std::string evaluation = "evaluation " + std::to_string(i) + " has ";
+    const int area = journal.area()[i];
+    const double reward = journal.reward()[i];
+    if (!std::isfinite(journal.bd()[2 * i]) || !std::isfinite(journal.bd()[2 * i + 1]))
+      refuse(evaluation + "a non-finite BD");
+    if (area < -1 || area >= problem.reward_areas)
+      refuse(evaluation + "area " + std::to_string(area) + "; this task has " + std::to_string(problem.reward_areas) +
+             " reward areas (-1: none)");
+    if (!(reward >= 0 && reward <= 1) || (area == -1 && reward != 0))
+      refuse(evaluation + "reward " + format_exact(reward) + " in area " + std::to_string(area));
+  }
 }
 
 }  // namespace serene

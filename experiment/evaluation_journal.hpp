@@ -46,4 +46,13 @@ class EvaluationJournal {
   std::vector<int> area_;
 };
 
+// Refuses a journal (read from a checkpoint) that no run of `problem` within
+// `budget` evaluations could have recorded: more evaluations than the budget,
+// an empty batch, or an outcome a live evaluation never gives (a non-finite
+// BD, an area outside -1..areas-1, a reward outside [0, 1] or not 0 outside
+// every area, engine/reward_areas.hpp). The algorithms and the metrics index
+// by area and trust these values. Throws std::invalid_argument naming the
+// first bad batch or evaluation.
+void check_journal_outcomes(const EvaluationJournal& journal, const ProblemInfo& problem, long budget);
+
 }  // namespace serene

@@ -126,6 +126,39 @@ json result_settings(json config) {
   return config;
 }
 
+namespace {
+
+// A JSON value's type as config.json's reader sees it: any number is a number.
+std::string kind_of(const json& value) { return value.is_number() ? "number" : value.type_name(); }
+
+}  // namespace
+
+void check_record_fields(const json& record, const TaskBinding& task) {
+  if (!record.is_object()) throw std::invalid_argument("not a JSON object (got " + kind_of(record) + ")");
+  const json algorithm = record.value("algorithm", json());
+  if (!algorithm.is_string()) throw std::invalid_argument("algorithm must be a string (got " + algorithm.dump() + ")");
+  RunConfig reference;
+  reference.algorithm = algorithm.get<std::string>();
+  reference.checkpoint_every = 1;  // a checkpoint's record always has it
+  try {
+    find_algorithm(reference.algorithm);
+  } catch (const std::invalid_argument& unknown) {
+    throw std::invalid_argument("algorithm: " + std::string(unknown.what()));
+  }
+  json shape = result_settings(config_json(reference, task, ProblemInfo{}));
+  shape.erase("problem");
+  const json leaves = shape.flatten();
+  for (const auto& leaf : leaves.items()) {
+    const std::string& pointer = leaf.key();
+    const json::json_pointer field(pointer);
+    const std::string name = pointer.substr(1);
+    if (!record.contains(field)) throw std::invalid_argument(name + " is missing");
+    const json& value = record.at(field);
+    if (kind_of(value) != kind_of(shape.at(field)))
+      throw std::invalid_argument(name + " must be a " + kind_of(shape.at(field)) + " (got " + value.dump() + ")");
+  }
+}
+
 void read_result_settings(const json& record, const TaskBinding& task, RunConfig& config) {
   record.at("algorithm").get_to(config.algorithm);
   record.at("budget").get_to(config.budget);

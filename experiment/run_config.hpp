@@ -48,6 +48,12 @@ void check_run_config(const RunConfig& config);
 nlohmann::json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem);
 // What a result depends on: config.json without the thread and rank counts.
 nlohmann::json result_settings(nlohmann::json config);
+// Refuses a config.json record (a checkpoint's settings) that is not shaped
+// like this build's: not an object, an unknown algorithm, a field missing or
+// of another JSON type than this build writes (the problem aside, which a
+// resumed run compares with its task's). Throws std::invalid_argument naming
+// the field.
+void check_record_fields(const nlohmann::json& record, const TaskBinding& task);
 // Sets `config`'s result settings (in place: options stay bound) to those
 // of a config.json record; throws nlohmann::json::exception on a record that
 // lacks one.

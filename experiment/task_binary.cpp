@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -94,13 +95,15 @@ int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& eva
   return 0;
 }
 
-// "budget (checkpoint: 1000, now: 2000); ..." for every leaf setting that differs.
-std::string settings_differences(const json& stored, const json& now) {
-  const json stored_leaves = stored.flatten(), now_leaves = now.flatten();
+// "budget (checkpoint: 1000, now: 2000); ..." for every leaf setting that
+// differs; `now` names the other side.
+std::string settings_differences(const json& stored, const json& other, const std::string& now = "now") {
+  const json stored_leaves = stored.flatten(), now_leaves = other.flatten();
   std::string differences;
   const auto add = [&](const std::string& pointer, const json& from, const json& to) {
     differences += (differences.empty() ? "" : "; ") + pointer.substr(1) + " (checkpoint: " +
-                   (from.is_null() ? "unset" : from.dump()) + ", now: " + (to.is_null() ? "unset" : to.dump()) + ")";
+                   (from.is_null() ? "unset" : from.dump()) + ", " + now + ": " + (to.is_null() ? "unset" : to.dump()) +
+                   ")";
   };
   for (const auto& [pointer, value] : stored_leaves.items())
     if (!now_leaves.contains(pointer) || now_leaves[pointer] != value)
@@ -126,6 +129,21 @@ void check_same_settings(const Checkpoint& checkpoint, const json& config, const
   if (!differences.empty()) throw UsageError("--resume " + dir + ": settings differ from the checkpoint's: " + differences);
 }
 
+// Whether DIR/config.json can stay as it is. One that is readable (a JSON
+// object) must record the checkpoint's run: if not, the folder mixes two runs
+// and the resume is refused. A missing or unreadable one is written again
+// from the checkpoint (false).
+bool config_file_agrees(const Checkpoint& checkpoint, const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "config.json");
+  const json file = in ? json::parse(in, nullptr, false) : json();
+  if (!file.is_object()) return false;
+  const std::string differences =
+      settings_differences(stored_settings(checkpoint, dir), result_settings(file), "config.json");
+  if (!differences.empty())
+    throw UsageError("--resume " + dir + ": config.json disagrees with the checkpoint: " + differences);
+  return true;
+}
+
 int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator& simulator,
                std::optional<Checkpoint> resumed) {
   const std::string program = "serene_" + task.name;
@@ -139,6 +157,12 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   const fs::path dir(config.out);
   if (resumed) {
     check_same_settings(*resumed, record, config.out);
+    const bool config_file_kept = config_file_agrees(*resumed, config.out);
+    try {
+      check_journal_outcomes(resumed->journal, simulator.problem(), config.budget);
+    } catch (const std::invalid_argument& corrupt) {
+      throw UsageError("--resume " + config.out + ": " + kCheckpointFileName + " is corrupt: " + corrupt.what());
+    }
     if (fs::exists(dir / "summary.json")) {
       std::cout << program << ": " << config.out << " holds a finished run (summary.json); nothing to resume\n";
       return 0;
@@ -146,6 +170,7 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
     // Proves it writable, removes nothing.
     as_usage_error([&] { prepare_output_dir(config.out, /*overwrite=*/true); });
     remove_abandoned_temporaries(config.out);
+    if (!config_file_kept) write_file_atomically((dir / "config.json").string(), record.dump(2) + "\n");
   } else {
     as_usage_error([&] { prepare_output_dir(config.out, config.overwrite); });
     // What an earlier run left must not make this one look finished or resumable.
@@ -276,8 +301,22 @@ Checkpoint prepare_resume(CLI::App& app, RunConfig& config, const TaskBinding& t
     throw UsageError(dir + " holds a checkpoint of algorithm " + checkpoint.algorithm + "; --algo " +
                      config.algorithm + " was given");
 
+  const json settings = stored_settings(checkpoint, dir);
   try {
-    read_result_settings(stored_settings(checkpoint, dir), task, config);
+    check_record_fields(settings, task);
+  } catch (const std::invalid_argument& bad) {
+    throw UsageError(path + " is corrupt: its settings: " + bad.what());
+  }
+  // The header names the run as its settings do (the settings are what runs).
+  const auto check_header = [&](const char* field, const std::string& header) {
+    if (settings.at(field) != header)
+      throw UsageError(path + " is corrupt: its header says " + field + " " + header + ", its settings " +
+                       settings.at(field).dump());
+  };
+  check_header("task", checkpoint.task);
+  check_header("algorithm", checkpoint.algorithm);
+  try {
+    read_result_settings(settings, task, config);
   } catch (const json::exception& bad) {
     throw UsageError(path + ": its settings do not fit this build: " + bad.what());
   } catch (const std::invalid_argument& bad) {

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -228,6 +229,141 @@ TEST_F(RedarmCheckpoints, RefusesWhatCannotContinueTheRun) {
 
   expect_error("--algo ns --budget 100 --checkpoint-every 0 --out " + (dir_ / "zero").string(), "--checkpoint-every");
   EXPECT_FALSE(fs::exists(dir_ / "zero"));
+}
+
+// The checkpoint in `dir` rewritten by `change` (a valid checksum: the
+// damage is in what it says, not in its bytes).
+template <class Change>
+void rewrite_checkpoint(const fs::path& dir, Change change) {
+  const std::string path = (dir / kCheckpointFileName).string();
+  Checkpoint checkpoint = read_checkpoint(path);
+  change(checkpoint);
+  write_checkpoint(path, checkpoint);
+}
+
+// The journal of `checkpoint` with evaluation `index`'s outcome changed by `change(bd, reward, area)`.
+template <class Change>
+void change_outcome(Checkpoint& checkpoint, std::size_t index, Change change) {
+  EvaluationJournal journal;
+  Evaluations batch;
+  std::size_t first = 0;
+  for (std::size_t b = 0; b < checkpoint.journal.batches(); ++b) {
+    checkpoint.journal.copy_outcomes(b, batch);
+    if (index >= first && index < first + batch.size()) {
+      const std::size_t i = index - first;
+      change(&batch.bd[2 * i], batch.reward[i], batch.area[i]);
+    }
+    first += batch.size();
+    journal.append(checkpoint.journal.batch(b).genome_hash, batch);
+  }
+  checkpoint.journal = journal;
+}
+
+TEST_F(RedarmCheckpoints, RefusesJournaledOutcomesNoEvaluationCouldGive) {
+  const fs::path ns = interrupted_run("ns", "--algo ns --budget 1500 --checkpoint-every 600");
+  const std::string resume = "--resume " + ns.string();
+  const std::string good = slurp(ns / kCheckpointFileName);
+  const auto refused_with = [&](const std::string& what, auto change) {
+    rewrite_checkpoint(ns, change);
+    expect_refusal(resume, ns, what);
+    std::ofstream(ns / kCheckpointFileName, std::ios::binary) << good;
+  };
+  const auto outcome = [](std::size_t index, auto change) {
+    return [=](Checkpoint& checkpoint) { change_outcome(checkpoint, index, change); };
+  };
+  const std::string corrupt = "checkpoint.bin is corrupt: ";
+  refused_with(corrupt + "evaluation 17 has area 99; this task has 3 reward areas (-1: none)",
+               outcome(17, [](double*, double&, int& area) { area = 99; }));
+  refused_with(corrupt + "evaluation 0 has area 100000000",
+               outcome(0, [](double*, double&, int& area) { area = 100000000; }));
+  refused_with(corrupt + "evaluation 5 has area -2", outcome(5, [](double*, double&, int& area) { area = -2; }));
+  refused_with(corrupt + "evaluation 3 has reward nan",
+               outcome(3, [](double*, double& reward, int&) { reward = std::nan(""); }));
+  refused_with(corrupt + "evaluation 3 has reward 1.5 in area 0",
+               outcome(3, [](double*, double& reward, int& area) { reward = 1.5, area = 0; }));
+  refused_with(corrupt + "evaluation 4 has reward 0.5 in area -1",
+               outcome(4, [](double*, double& reward, int& area) { reward = 0.5, area = -1; }));
+  refused_with(corrupt + "evaluation 1199 has a non-finite BD",
+               outcome(1199, [](double* bd, double&, int&) { bd[1] = HUGE_VAL; }));
+  refused_with(corrupt + "batch 7 is empty", [](Checkpoint& checkpoint) {
+    checkpoint.journal.append(0, Evaluations{});
+  });
+  refused_with(corrupt + "it journals 2500 evaluations, more than the budget of 1500", [](Checkpoint& checkpoint) {
+    Evaluations batch;
+    checkpoint.journal.copy_outcomes(0, batch);
+    for (int copies = 0; copies < 12; ++copies) checkpoint.journal.append(1, batch);
+  });
+  refused_with("checkpoint.bin is corrupt (its simulated seconds are not a finite time)",
+               [](Checkpoint& checkpoint) { checkpoint.simulated_seconds = -1; });
+  EXPECT_EQ(run(resume).exit_code, 0);
+}
+
+TEST_F(RedarmCheckpoints, RefusesMalformedSettingsNamingTheField) {
+  const fs::path ns = interrupted_run("ns", "--algo ns --budget 1500 --checkpoint-every 600");
+  const std::string resume = "--resume " + ns.string();
+  const std::string good = slurp(ns / kCheckpointFileName);
+  const nlohmann::json settings = nlohmann::json::parse(read_checkpoint((ns / kCheckpointFileName).string()).settings);
+  const auto refused_with = [&](const std::string& what, auto change) {
+    rewrite_checkpoint(ns, change);
+    expect_refusal(resume, ns, what);
+    std::ofstream(ns / kCheckpointFileName, std::ios::binary) << good;
+  };
+  const auto with_settings = [](const nlohmann::json& changed) {
+    return [=](Checkpoint& checkpoint) { checkpoint.settings = changed.dump(); };
+  };
+  const std::string malformed = "checkpoint.bin is corrupt: its settings: ";
+  refused_with(malformed + "not a JSON object (got array)", with_settings(nlohmann::json::array()));
+  refused_with(malformed + "not a JSON object (got number)", with_settings(7));
+  nlohmann::json changed = settings;
+  changed["budget"] = "1500";
+  refused_with(malformed + "budget must be a number (got \"1500\")", with_settings(changed));
+  changed = settings;
+  changed["algorithm_settings"].erase("sigma");
+  refused_with(malformed + "algorithm_settings/sigma is missing", with_settings(changed));
+  changed = settings;
+  changed["task_settings"] = nlohmann::json::array();
+  refused_with(malformed + "task_settings/reward_areas/0/0 is missing", with_settings(changed));
+  changed = settings;
+  changed["algorithm"] = 3;
+  refused_with(malformed + "algorithm must be a string (got 3)", with_settings(changed));
+  changed["algorithm"] = "nope";
+  refused_with(malformed + "algorithm: ", with_settings(changed));
+  refused_with("checkpoint.bin is corrupt: its header says algorithm rnd, its settings \"ns\"",
+               [](Checkpoint& checkpoint) { checkpoint.algorithm = "rnd"; });
+  changed = settings;
+  changed["task"] = "hardmaze";
+  refused_with("checkpoint.bin is corrupt: its header says task redarm, its settings \"hardmaze\"",
+               with_settings(changed));
+  EXPECT_EQ(run(resume).exit_code, 0);
+}
+
+TEST_F(RedarmCheckpoints, ResumeHoldsTheCheckpointToTheFoldersConfigJson) {
+  const std::string arguments = "--budget 1500 --checkpoint-every 600 --threads 2";
+  const fs::path ns = interrupted_run("ns", "--algo ns " + arguments);
+  const fs::path serene = interrupted_run("serene", "--algo serene " + arguments);
+  const std::string resume = "--resume " + ns.string() + " --threads 2";
+  const std::string ns_checkpoint = slurp(ns / kCheckpointFileName), ns_config = slurp(ns / "config.json");
+
+  // A checkpoint copied from another algorithm's folder.
+  fs::copy_file(serene / kCheckpointFileName, ns / kCheckpointFileName, fs::copy_options::overwrite_existing);
+  expect_refusal(resume, ns, "--resume " + ns.string() +
+                                 ": config.json disagrees with the checkpoint: algorithm (checkpoint: \"serene\", "
+                                 "config.json: \"ns\")");
+  std::ofstream(ns / kCheckpointFileName, std::ios::binary) << ns_checkpoint;
+  // An edited config.json.
+  nlohmann::json edited = nlohmann::json::parse(ns_config);
+  edited["seed"] = 7;
+  std::ofstream(ns / "config.json") << edited.dump(2) << "\n";
+  expect_refusal(resume, ns, "config.json disagrees with the checkpoint: seed (checkpoint: 1, config.json: 7)");
+  // Missing or unreadable: written again from the checkpoint, as the run wrote it.
+  for (const std::string& unreadable : {std::string(), std::string("{\"task\": "), std::string("[1, 2]\n")}) {
+    SCOPED_TRACE(unreadable);
+    fs::remove(ns / "config.json");
+    if (!unreadable.empty()) std::ofstream(ns / "config.json") << unreadable;
+    ASSERT_EQ(run(resume).exit_code, 0);
+    EXPECT_EQ(slurp(ns / "config.json"), ns_config);
+    keep_only_the_checkpoint(ns);
+  }
 }
 
 TEST_F(RedarmCheckpoints, RefusesACheckpointOfAnotherTask) {
