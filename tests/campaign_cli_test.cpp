@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -48,6 +49,7 @@ TEST_F(CampaignBinary, BadFlagsGiveOneLineErrors) {
   write_file("notes.txt", "precious");
   expect_error("--budget 10 --out " + dir_.string(), "holds no campaign.json");
   EXPECT_EQ(slurp(dir_ / "notes.txt"), "precious");
+  EXPECT_FALSE(fs::exists(dir_ / "campaign.lock"));
 }
 
 TEST_F(CampaignBinary, TinyCampaignWritesRunFoldersThenSkipsThemUntouched) {
@@ -127,12 +129,75 @@ TEST_F(CampaignBinary, RecordedGridIsEnforcedAndExtendedOnlyOnRequest) {
 }
 
 TEST_F(CampaignBinary, FailedRunStopsTheCampaignWithItsError) {
-  const Result result = run("--tasks redarm --algos ns --seeds 1-3 --budget 1000 --threads 1 --out " + out("c") +
-                            " -- --no-such-flag");
+  const std::string grid = "--tasks redarm --algos ns --seeds 1-3 --budget 1000 --threads 1 --out " + out("c");
+  ASSERT_EQ(run(grid).exit_code, 0);
+  // Seed 1 gets a corrupt checkpoint, so its --resume fails; seeds 2 and 3 are to be run again.
+  const fs::path runs = dir_ / "c" / "redarm" / "ns";
+  fs::remove(runs / "seed_1" / "summary.json");
+  write_file("c/redarm/ns/seed_1/checkpoint.bin", "not a checkpoint");
+  for (const char* seed : {"seed_2", "seed_3"}) fs::remove_all(runs / seed);
+  const Result result = run(grid);
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("serene_redarm: error: "), std::string::npos) << result.err;
   EXPECT_NE(result.out.find("[1/3] redarm ns seed 1: failed (exit 2)"), std::string::npos) << result.out;
   EXPECT_EQ(occurrences(result.out, "failed"), 1u) << "no run starts after a failure: " << result.out;
+  EXPECT_FALSE(fs::exists(runs / "seed_2"));
+}
+
+TEST_F(CampaignBinary, BadRunFlagsAreRefusedBeforeCampaignJsonRecordsThem) {
+  const std::string grid = "--tasks redarm --algos ns --seeds 1 --budget 300 --out " + out("c");
+  expect_error(grid + " -- --bogus", "run flags after --, for task redarm: The following argument was not expected: --bogus");
+  expect_error(grid + " -- --episode-steps 0", "run flags after --, for task redarm: --episode-steps");
+  expect_error(grid + " -- --help", "--help is not a run flag");
+  expect_error("--tasks hardmaze --algos ns --seeds 1 --budget 300 --out " + out("c") + " -- --map " +
+                   (dir_ / "no_such.pbm").string(),
+               "run flags after --, for task hardmaze: ");
+  EXPECT_FALSE(fs::exists(out("c")));
+  // The corrected command is not held to the bad flags, and a campaign's
+  // recorded flags are not replaced by bad ones.
+  ASSERT_EQ(run(grid + " -- --sigma 0.1").exit_code, 0);
+  const std::string recorded = slurp(dir_ / "c" / "campaign.json");
+  expect_error(grid + " -- --sigma -1", "run flags after --, for task redarm: --sigma");
+  EXPECT_EQ(slurp(dir_ / "c" / "campaign.json"), recorded);
+}
+
+TEST_F(CampaignBinary, ASecondCampaignOnAFolderInUseIsRefused) {
+  // A run of a second or more: the second command starts well before it ends.
+  const std::string grid = "--tasks redarm --algos ns --seeds 1 --budget 6000 --threads 1 --out " + out("c");
+  const auto spawn = [&](const std::string& stderr_name) {
+    std::vector<std::string> arguments;
+    std::istringstream words(grid);
+    for (std::string word; words >> word;) arguments.push_back(word);
+    return serene::testing::spawn_child(SERENE_CAMPAIGN_BINARY, arguments, (dir_ / stderr_name).string());
+  };
+  const auto exit_code = [](pid_t child) {
+    int status = 0;
+    return waitpid(child, &status, 0) == child && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  const pid_t first = spawn("first.err");
+  ASSERT_GT(first, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(dir_ / "c" / "campaign.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  expect_error(grid, "--out " + out("c") + " is in use by another serene_campaign");
+  EXPECT_EQ(exit_code(first), 0);
+  // Once it has ended, the same command finds the runs complete.
+  const Result after = run(grid);
+  EXPECT_EQ(after.exit_code, 0) << after.err;
+  EXPECT_EQ(occurrences(after.out, "complete, skipped"), 1u) << after.out;
+
+  // Two started at once on a new folder: one runs, the other is refused as
+  // in use (never "holds no campaign.json").
+  fs::remove_all(dir_ / "c");
+  const pid_t one = spawn("one.err"), other = spawn("other.err");
+  ASSERT_GT(one, 0);
+  ASSERT_GT(other, 0);
+  const int one_code = exit_code(one), other_code = exit_code(other);
+  EXPECT_EQ(std::min(one_code, other_code), 0);
+  ASSERT_EQ(std::max(one_code, other_code), 2);
+  const std::string refused = slurp(dir_ / (one_code == 2 ? "one.err" : "other.err"));
+  EXPECT_EQ(refused, "serene_campaign: error: --out " + out("c") + " is in use by another serene_campaign (it holds " +
+                         out("c") + "/campaign.lock); wait for it to end, or stop it\n");
 }
 
 TEST_F(CampaignBinary, InterruptedCampaignResumesToTheSameResults) {

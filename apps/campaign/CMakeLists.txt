@@ -3,6 +3,7 @@
 add_library(serene_campaign_lib STATIC
   campaign_folder.cpp
   campaign_grid.cpp
+  campaign_lock.cpp
   campaign_runner.cpp
   campaign_tally.cpp
   run_command.cpp

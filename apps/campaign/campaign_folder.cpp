@@ -14,11 +14,34 @@ std::string run_folder_path(const std::string& out, const RunSpec& run) {
   return (fs::path(out) / run.task / run.algorithm / ("seed_" + std::to_string(run.seed))).string();
 }
 
-CampaignGrid open_campaign_folder(const std::string& out, const CampaignGrid& requested, bool extend) {
-  const fs::path record = fs::path(out) / "campaign.json";
+namespace {
+
+// Whether `dir` holds anything but its lock file.
+bool holds_other_files(const fs::path& dir) {
   std::error_code error;
-  if (fs::exists(out, error) && !fs::is_directory(out, error))
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, error))
+    if (entry.path().filename() != kCampaignLockName) return true;
+  return false;
+}
+
+}  // namespace
+
+OpenedCampaign open_campaign_folder(const std::string& out, const CampaignGrid& requested, bool extend) {
+  const fs::path dir(out), record = dir / "campaign.json";
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error))
     throw std::runtime_error("--out " + out + " exists and is not a folder");
+  const auto not_a_campaign = [&] {
+    return std::runtime_error("--out " + out + " is not empty and holds no campaign.json (not a campaign folder)");
+  };
+  // Before the lock file is created in it, so that an unrelated folder is left as it was.
+  if (fs::exists(dir, error) && !fs::exists(record, error) && !fs::exists(dir / kCampaignLockName, error) &&
+      holds_other_files(dir))
+    throw not_a_campaign();
+  fs::create_directories(dir, error);
+  if (error) throw std::runtime_error("cannot create --out folder " + out + ": " + error.message());
+  CampaignLock lock(out);
+
   CampaignGrid grid = requested;
   nlohmann::json recorded;
   if (fs::exists(record, error)) {
@@ -30,14 +53,12 @@ CampaignGrid open_campaign_folder(const std::string& out, const CampaignGrid& re
     } catch (const std::invalid_argument& mismatch) {
       throw std::runtime_error(out + ": " + mismatch.what());
     }
-  } else if (fs::exists(out, error) && !fs::is_empty(out, error)) {
-    throw std::runtime_error("--out " + out + " is not empty and holds no campaign.json (not a campaign folder)");
-  } else if (!fs::exists(out, error) && !fs::create_directories(out, error)) {
-    throw std::runtime_error("cannot create --out folder " + out + ": " + error.message());
+  } else if (holds_other_files(dir)) {
+    throw not_a_campaign();
   }
   // Rewritten only when it changes, so that resuming touches nothing.
   if (grid_json(grid) != recorded) write_file_atomically(record.string(), grid_json(grid).dump(2) + "\n");
-  return grid;
+  return {std::move(lock), grid};
 }
 
 }  // namespace serene

@@ -8,11 +8,13 @@
 #include <csignal>
 #include <cstring>
 #include <iostream>
+#include <optional>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "apps/campaign/campaign_folder.hpp"
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/campaign_runner.hpp"
+#include "apps/campaign/run_command.hpp"
 #include "apps/campaign/campaign_tally.hpp"
 #include "apps/campaign/task_registry.hpp"
 #include "experiment/rank_world.hpp"
@@ -104,6 +106,7 @@ int main(int argc, char** argv) {
     }
     return nlohmann::json{{"exit", 2}};
   };
+  std::optional<CampaignLock> lock;  // rank 0's, held until the campaign ends
   const auto decide = [&]() -> nlohmann::json {
     try {
       app.parse(own_argc, argv);
@@ -122,8 +125,13 @@ int main(int argc, char** argv) {
       grid.seeds = parse_seeds(seeds_text);
       grid.budgets = parse_budgets(budget_text, grid.tasks, known_task_names());
       check_run_arguments(run_flags);
+      for (const std::string& task : grid.tasks) check_run_flags(make_task_binding(task), run_flags);
       grid.run_arguments = run_flags;
-      if (world.is_root()) grid = open_campaign_folder(out, grid, extend);
+      if (world.is_root()) {
+        OpenedCampaign opened = open_campaign_folder(out, grid, extend);
+        lock.emplace(std::move(opened.lock));
+        grid = opened.grid;
+      }
       return {{"grid", grid_json(grid)}};
     } catch (const std::exception& error) {
       return refuse(error.what());

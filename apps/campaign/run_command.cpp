@@ -24,6 +24,22 @@ CampaignRun campaign_run(const RunSpec& run, const std::string& folder, RunFolde
   return result;
 }
 
+void check_run_flags(const TaskBinding& task, const std::vector<std::string>& flags) {
+  RunConfig config = default_run_config(task, RankWorld());
+  CLI::App app;
+  add_run_options(app, config, task);
+  std::vector<std::string> arguments(flags.rbegin(), flags.rend());  // CLI11 takes them last first
+  try {
+    app.parse(arguments);
+    check_run_config(config);
+    task.make_evaluator(TaskRuntime{1, config.episode_steps, config.search.seed}, config.own);
+  } catch (const CLI::CallForHelp&) {
+    throw std::invalid_argument("run flags after --: --help is not a run flag");
+  } catch (const std::exception& refused) {
+    throw std::invalid_argument("run flags after --, for task " + task.name + ": " + refused.what());
+  }
+}
+
 int run_in_process(const TaskBinding& task, const CampaignRun& run) {
   std::vector<std::string> command_line = {"serene_" + task.name};
   command_line.insert(command_line.end(), run.flags.begin(), run.flags.end());
