@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "support/golden_csv.hpp"
@@ -115,8 +116,7 @@ Posture zigzag() {
 }
 
 StopReason check(const Posture& p, double old_x, double old_y, double speed = 0) {
-  PointOrder order = identity_order();
-  return check_posture(p, old_x, old_y, speed, order);
+  return check_posture(p, old_x, old_y, speed);
 }
 
 TEST(RedarmKinematics, LegalityRulesInTheirOrder) {
@@ -159,14 +159,18 @@ TEST(RedarmKinematics, LegalityRulesInTheirOrder) {
   EXPECT_EQ(check(both, both.end_x(), both.end_y()), StopReason::arena);
 }
 
-TEST(RedarmKinematics, SelfCollisionDoesNotDependOnThePointOrderHint) {
-  Posture p = zigzag();
-  p.x[20] = p.x[2] + 0.01;
-  p.y[20] = p.y[2] + 0.01;
-  PointOrder reversed;
-  for (int i = 0; i < kPoints; ++i) reversed[i] = static_cast<unsigned char>(kPoints - 1 - i);
-  EXPECT_EQ(check_posture(p, p.end_x(), p.end_y(), 0, reversed), StopReason::self);
-  for (int i = 1; i < kPoints; ++i) EXPECT_LE(p.x[reversed[i - 1]], p.x[reversed[i]]);
+TEST(RedarmKinematics, EveryPairOfPointsIsTestedForSelfCollision) {
+  const Posture legal = zigzag();
+  for (int a = 0; a < kPoints; ++a)
+    for (int b = 0; b < kPoints; ++b) {
+      if (b == a) continue;
+      SCOPED_TRACE("points " + std::to_string(a) + " and " + std::to_string(b));
+      Posture p = legal;
+      // b just below and left of a, whichever comes first in the chain or in x.
+      p.x[b] = p.x[a] - 0.02;
+      p.y[b] = p.y[a] - 0.027;
+      EXPECT_EQ(check(p, p.end_x(), p.end_y()), StopReason::self);
+    }
 }
 
 TEST(RedarmEvaluator, OneAndTwoThreadsAreBitIdentical) {
@@ -208,12 +212,7 @@ TEST(RedarmEvaluator, RejectsGenomesOfTheWrongSize) {
 namespace serene::redarm {
 namespace {
 
-TEST(RedarmKinematics, WallsLieInTheTwoStripsTheLegalityTestSkips) {
-  EXPECT_EQ(kWalls[0].x, kWalls[1].x);
-  EXPECT_EQ(kWalls[0].w, kWalls[1].w);
-  EXPECT_EQ(kWalls[2].y, kWalls[3].y);
-  EXPECT_EQ(kWalls[2].h, kWalls[3].h);
-  // Every wall interior is in one of the strips, checked on a fine lattice.
+TEST(RedarmKinematics, EveryWallInteriorIsIllegal) {
   Posture p;
   for (int i = 0; i < kPoints; ++i) {
     p.x[i] = 0.3 + 0.035 * (i % 2);
@@ -225,8 +224,7 @@ TEST(RedarmKinematics, WallsLieInTheTwoStripsTheLegalityTestSkips) {
         Posture q = p;
         q.x[20] = wall.x + fx * wall.w;
         q.y[20] = wall.y + fy * wall.h;
-        PointOrder order = identity_order();
-        EXPECT_EQ(check_posture(q, q.end_x(), q.end_y(), 0, order), StopReason::wall);
+        EXPECT_EQ(check_posture(q, q.end_x(), q.end_y(), 0), StopReason::wall);
       }
     }
   }

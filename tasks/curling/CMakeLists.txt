@@ -31,9 +31,6 @@ target_link_libraries(serene_curling PRIVATE serene_binding_curling)
 # machine has it: -ffp-contract=off keeps FMA out, so every value stays the same (run files
 # compared), with 6 % fewer instructions. Turn SERENE_SOA_X86_64_V3 off for binaries that
 # must run on older processors.
-include(CheckCXXSourceRuns)
-check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
-                      SERENE_BUILD_MACHINE_HAS_X86_64_V3)
 option(SERENE_SOA_X86_64_V3 "Build Curling's SoA physics for x86-64-v3 (same results, faster)"
        ${SERENE_BUILD_MACHINE_HAS_X86_64_V3})
 set(soa_release_options -O3)

@@ -7,9 +7,9 @@ namespace serene::redarm {
 ArmBatch::ArmBatch(std::size_t count)
     : angle_(count * kJoints),
       velocity_(count * kJoints),
+      observation_(count * kJoints),
       end_x_(count),
       end_y_(count),
-      x_order_(count),
       steps_(count),
       stop_reason_(count) {
   reset();
@@ -21,18 +21,17 @@ void ArmBatch::reset() {
   forward_kinematics(start.data(), posture);
   for (std::size_t i = 0; i < size(); ++i) {
     std::copy(start.begin(), start.end(), &angle_[i * kJoints]);
+    std::copy(posture.observation.begin(), posture.observation.end(), &observation_[i * kJoints]);
     end_x_[i] = posture.end_x();
     end_y_[i] = posture.end_y();
   }
   std::fill(velocity_.begin(), velocity_.end(), 0.0);
-  std::fill(x_order_.begin(), x_order_.end(), identity_order());
   std::fill(steps_.begin(), steps_.end(), 0);
   std::fill(stop_reason_.begin(), stop_reason_.end(), StopReason::none);
 }
 
 void ArmBatch::observe(std::size_t i, double* observation) const {
-  const double* angle = &angle_[i * kJoints];
-  for (int j = 0; j < kJoints; ++j) observation[j] = joint_observation(angle[j]);
+  std::copy_n(&observation_[i * kJoints], kJoints, observation);
 }
 
 void ArmBatch::step(std::size_t i, const double* actions) {
@@ -45,7 +44,7 @@ void ArmBatch::step(std::size_t i, const double* actions) {
   for (int sub = 0; sub < kSubSteps; ++sub) {
     for (int j = 0; j < kJoints; ++j) next[j] = actions[j] / 2 * dt2 + velocity[j] * kDt + angle[j];
     forward_kinematics(next, posture);
-    const StopReason reason = check_posture(posture, end_x_[i], end_y_[i], velocity[kJoints - 1], x_order_[i]);
+    const StopReason reason = check_posture(posture, end_x_[i], end_y_[i], velocity[kJoints - 1]);
     if (reason != StopReason::none) {
       stop_reason_[i] = reason;
       return;
@@ -57,6 +56,8 @@ void ArmBatch::step(std::size_t i, const double* actions) {
     end_x_[i] = posture.end_x();
     end_y_[i] = posture.end_y();
   }
+  // Both sub-steps legal: the observation is that of the last posture's angles.
+  std::copy(posture.observation.begin(), posture.observation.end(), &observation_[i * kJoints]);
 }
 
 }  // namespace serene::redarm

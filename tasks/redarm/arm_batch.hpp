@@ -33,8 +33,8 @@ class ArmBatch {
  private:
   std::vector<double> angle_;     // N x kJoints
   std::vector<double> velocity_;  // N x kJoints
+  std::vector<double> observation_;  // N x kJoints: of the angles, kept from their posture
   std::vector<double> end_x_, end_y_;
-  std::vector<PointOrder> x_order_;  // per arm, kept across sub-steps
   std::vector<int> steps_;           // env steps taken, a stopping one included
   std::vector<StopReason> stop_reason_;
 };

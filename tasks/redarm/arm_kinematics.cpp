@@ -1,6 +1,7 @@
 #include "tasks/redarm/arm_kinematics.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace serene::redarm {
 
@@ -21,7 +22,8 @@ void forward_kinematics(const double* angles, Posture& out) {
   out.x[0] = px;
   out.y[0] = py;
   for (int i = 0; i < kJoints; ++i) {
-    t += joint_observation(angles[i]) * M_PI;
+    out.observation[i] = joint_observation(angles[i]);
+    t += out.observation[i] * M_PI;
     px += kSegmentLength * std::cos(t);
     py += kSegmentLength * std::sin(t);
     out.x[i + 1] = px;
@@ -39,79 +41,73 @@ std::array<double, kJoints> start_angles() {
   return angles;
 }
 
-PointOrder identity_order() {
-  PointOrder order;
-  for (int i = 0; i < kPoints; ++i) order[i] = static_cast<unsigned char>(i);
-  return order;
-}
-
 namespace {
 
-// The tests below combine comparisons with & and | rather than && and ||:
-// evaluating all of them is cheaper than mispredicting branches.
-bool outside_arena(const Posture& p) {
-  bool outside = false;
-  for (int i = 0; i < kPoints; ++i) outside |= (p.x[i] < 0) | (p.x[i] >= 1) | (p.y[i] < 0) | (p.y[i] >= 1);
-  return outside;
+// The points repeated cyclically (point i at i, i + kPoints, ...) so that the
+// tests run fixed-length loops over whole vectors of 4 doubles, which the
+// compiler vectorises; a point seen twice changes no outcome.
+struct CyclicPoints {
+  static constexpr int kLanes = (kPoints + 3) / 4 * 4;
+  // Every pair of points is (a, a + k mod kPoints) for one a and one k in 1..kMaxOffset (kPoints is odd).
+  static constexpr int kMaxOffset = kPoints / 2;
+  double x[kLanes + kMaxOffset], y[kLanes + kMaxOffset];
+
+  explicit CyclicPoints(const Posture& p) {
+    for (int i = 0; i < kLanes + kMaxOffset; ++i) {
+      x[i] = p.x[i % kPoints];
+      y[i] = p.y[i % kPoints];
+    }
+  }
+};
+
+// The tests below combine comparisons with | and & rather than || and &&, and
+// run over every point: branch-free loops, cheaper than mispredicted early
+// exits. Their flags are as wide as the doubles compared (Flag), or the loops
+// do not vectorise.
+using Flag = std::int64_t;
+
+bool outside_arena(const CyclicPoints& p) {
+  Flag outside = 0;
+  for (int i = 0; i < CyclicPoints::kLanes; ++i)
+    outside |= (p.x[i] < 0) | (p.x[i] >= 1) | (p.y[i] < 0) | (p.y[i] >= 1);
+  return outside != 0;
 }
 
-bool inside_wall(const Wall& wall, double x, double y) {
+Flag inside_wall(const Wall& wall, double x, double y) {
   return (wall.x < x) & (x < wall.x + wall.w) & (wall.y < y) & (y < wall.y + wall.h);
 }
 
-// Every wall lies in one of two strips (kVerticalWallStrip: walls 0 and 1
-// share their x interval; kHorizontalWallStrip: walls 2 and 3 their y
-// interval), so a point outside both, nearly every point, needs no more tests.
-bool inside_a_wall(const Posture& p) {
-  const Wall& vertical = kWalls[0];
-  const Wall& horizontal = kWalls[2];
-  for (int i = 0; i < kPoints; ++i) {
+bool inside_a_wall(const CyclicPoints& p) {
+  Flag inside = 0;
+  for (int i = 0; i < CyclicPoints::kLanes; ++i) {
     const double x = p.x[i], y = p.y[i];
-    const bool in_strip = ((vertical.x < x) & (x < vertical.x + vertical.w)) |
-                          ((horizontal.y < y) & (y < horizontal.y + horizontal.h));
-    if (!in_strip) continue;
-    bool inside = false;
-    for (const Wall& wall : kWalls) inside |= inside_wall(wall, x, y);
-    if (inside) return true;
+    inside |= inside_wall(kWalls[0], x, y) | inside_wall(kWalls[1], x, y) | inside_wall(kWalls[2], x, y) |
+              inside_wall(kWalls[3], x, y);
   }
-  return false;
+  return inside != 0;
 }
 
-// Sorted by x, a pair can only collide while dx < the distance, so the sweep
-// stops early; equivalent to testing all 210 pairs.
-bool self_collides(const Posture& p, PointOrder& order) {
-  for (int i = 1; i < kPoints; ++i) {  // insertion sort: the order is nearly sorted
-    const unsigned char key = order[i];
-    int j = i;
-    for (; j > 0 && p.x[order[j - 1]] > p.x[key]; --j) order[j] = order[j - 1];
-    order[j] = key;
-  }
-  std::array<double, kPoints> xs, ys;  // gathered once: the sweep reads them often
-  for (int i = 0; i < kPoints; ++i) {
-    xs[i] = p.x[order[i]];
-    ys[i] = p.y[order[i]];
-  }
-  for (int a = 0; a < kPoints; ++a) {
-    for (int b = a + 1; b < kPoints; ++b) {
-      const double dx = xs[b] - xs[a];
-      if (dx >= kSelfCollisionDistance) break;
-      if (dx + std::fabs(ys[b] - ys[a]) < kSelfCollisionDistance) return true;
-    }
-  }
-  return false;
+// All 210 pairs, as (a, a + k): |x_b - x_a| is the same bits either way
+// round, so the outcome is that of any order of the pairs.
+bool self_collides(const CyclicPoints& p) {
+  Flag collides = 0;
+  for (int k = 1; k <= CyclicPoints::kMaxOffset; ++k)
+    for (int a = 0; a < CyclicPoints::kLanes; ++a)
+      collides |= std::fabs(p.x[a + k] - p.x[a]) + std::fabs(p.y[a + k] - p.y[a]) < kSelfCollisionDistance;
+  return collides != 0;
 }
 
 }  // namespace
 
-StopReason check_posture(const Posture& next, double old_end_x, double old_end_y,
-                         double last_joint_speed, PointOrder& x_order) {
+StopReason check_posture(const Posture& next, double old_end_x, double old_end_y, double last_joint_speed) {
   const double dx = next.end_x() - old_end_x;
   const double dy = next.end_y() - old_end_y;
   if (std::sqrt(dx * dx + dy * dy) / 2 + last_joint_speed > kMaxEndEffectorSpeed)
     return StopReason::speed;
-  if (outside_arena(next)) return StopReason::arena;
-  if (inside_a_wall(next)) return StopReason::wall;
-  if (self_collides(next, x_order)) return StopReason::self;
+  const CyclicPoints points(next);
+  if (outside_arena(points)) return StopReason::arena;
+  if (inside_a_wall(points)) return StopReason::wall;
+  if (self_collides(points)) return StopReason::self;
   return StopReason::none;
 }
 

@@ -13,10 +13,12 @@ const char* stop_reason_name(StopReason reason);
 // q = a/(2 pi) + 0.5, a' = (2q - 1) pi. Also 2q - 1 is the observation.
 inline double joint_observation(double angle) { return 2.0 * (angle / (2.0 * M_PI) + 0.5) - 1.0; }
 
-// Joint points p_0 (the base) .. p_20 (the end effector) of a posture.
+// Joint points p_0 (the base) .. p_20 (the end effector) of a posture, and
+// the joints' 2q - 1 they are built from (the posture's observation).
 struct Posture {
   std::array<double, kPoints> x;
   std::array<double, kPoints> y;
+  std::array<double, kJoints> observation;
   double end_x() const { return x[kJoints]; }
   double end_y() const { return y[kJoints]; }
 };
@@ -26,17 +28,9 @@ void forward_kinematics(const double* angles, Posture& out);
 // Start angles: numpy.linspace(4 pi/20, pi/20, 20).
 std::array<double, kJoints> start_angles();
 
-// Joint point indices, meant to be kept per arm: check_posture sorts them by
-// x, and from one sub-step to the next they are nearly sorted already.
-using PointOrder = std::array<unsigned char, kPoints>;
-PointOrder identity_order();
-
 // Tests of a tentative posture in the original's order: speed (end effector
 // moved from (old_end_x, old_end_y) with the last joint at signed speed
-// last_joint_speed), arena, walls, self-collision. `x_order` is any
-// permutation of the points on entry and sorted by x on return (when the
-// self-collision test runs); the outcome does not depend on it.
-StopReason check_posture(const Posture& next, double old_end_x, double old_end_y,
-                         double last_joint_speed, PointOrder& x_order);
+// last_joint_speed), arena, walls, self-collision.
+StopReason check_posture(const Posture& next, double old_end_x, double old_end_y, double last_joint_speed);
 
 }  // namespace serene::redarm

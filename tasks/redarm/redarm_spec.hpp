@@ -24,9 +24,7 @@ constexpr double kSelfCollisionDistance = 0.05 * 0.95;
 struct Wall {
   double x, y, w, h;  // lower-left corner and size; the interior is illegal
 };
-// Written as the original computes them (.5-.5*0.02, 1-0.2). Walls 0 and 1
-// share one x interval, walls 2 and 3 one y interval (the legality test
-// relies on it to skip points far from every wall).
+// Written as the original computes them (.5-.5*0.02, 1-0.2).
 inline const std::array<Wall, 4> kWalls{{
     {.5 - .5 * 0.02, 0.0, 0.02, 0.2},
     {.5 - .5 * 0.02, 1 - 0.2, 0.02, 0.2},
