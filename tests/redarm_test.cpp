@@ -173,6 +173,26 @@ TEST(RedarmKinematics, EveryPairOfPointsIsTestedForSelfCollision) {
     }
 }
 
+TEST(RedarmKinematics, ObservationIsThatOfTheCurrentAngles) {
+  // The batch keeps each arm's observation from its last posture: it must be
+  // 2q - 1 of the angles it now has, bit for bit, after every legal step.
+  ArmBatch arms(2);
+  double actions[kJoints], observation[kJoints];
+  int legal_steps = 0;
+  for (int step = 0; step < 30; ++step) {
+    for (int j = 0; j < kJoints; ++j) actions[j] = 0.8 * std::sin(0.7 * j + 0.3 * step);
+    arms.step(1, actions);
+    if (!arms.running(1)) break;
+    ++legal_steps;
+    for (std::size_t i = 0; i < arms.size(); ++i) {
+      arms.observe(i, observation);
+      for (int j = 0; j < kJoints; ++j) EXPECT_EQ(observation[j], joint_observation(arms.angles(i)[j]));
+    }
+  }
+  EXPECT_GE(legal_steps, 5);
+  EXPECT_NE(arms.angles(1)[0], arms.angles(0)[0]);  // arm 1 moved, arm 0 stayed at the start
+}
+
 TEST(RedarmEvaluator, OneAndTwoThreadsAreBitIdentical) {
   serene::testing::expect_same_outcomes_on_one_and_two_threads(
       serene::testing::normal_genomes(203, kNetwork.genome_size(), 11, 2.5), [](int threads) {

@@ -13,13 +13,14 @@ set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_redarm) 
 add_executable(serene_redarm main.cpp)
 target_link_libraries(serene_redarm PRIVATE serene_binding_redarm)
 
-# The legality tests are branch-free loops over vectors of 4 doubles: built for
-# x86-64-v3 (AVX2) at -O3 they vectorise, with no value changed (no FMA
-# contraction, -ffp-contract=off; run files compared), on 2.3 times fewer
-# instructions (bench/README.md, "Redundant arm"). Turn SERENE_ARM_X86_64_V3
-# off for binaries that must run on older processors.
-option(SERENE_ARM_X86_64_V3 "Build the arm's legality tests for x86-64-v3 (same results, faster)"
+# The step's hot loops (the legality tests, branch-free over vectors of 4
+# doubles; the joints' divisions) vectorise when built for x86-64-v3 (AVX2) at
+# -O3, with no value changed (no FMA contraction, -ffp-contract=off; run files
+# compared): 1.5 times the env steps per CPU-second (bench/README.md,
+# "Redundant arm"). Turn SERENE_ARM_X86_64_V3 off for binaries that must run
+# on older processors.
+option(SERENE_ARM_X86_64_V3 "Build the arm's step for x86-64-v3 (same results, faster)"
        ${SERENE_BUILD_MACHINE_HAS_X86_64_V3})
 if(SERENE_ARM_X86_64_V3)
-  set_source_files_properties(arm_kinematics.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3;-march=x86-64-v3>")
+  set_source_files_properties(arm_kinematics.cpp arm_batch.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3;-march=x86-64-v3>")
 endif()

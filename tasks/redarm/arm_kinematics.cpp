@@ -21,8 +21,9 @@ void forward_kinematics(const double* angles, Posture& out) {
   double px = kBaseX, py = kBaseY;
   out.x[0] = px;
   out.y[0] = py;
+  // First apart: its divisions vectorise.
+  for (int i = 0; i < kJoints; ++i) out.observation[i] = joint_observation(angles[i]);
   for (int i = 0; i < kJoints; ++i) {
-    out.observation[i] = joint_observation(angles[i]);
     t += out.observation[i] * M_PI;
     px += kSegmentLength * std::cos(t);
     py += kSegmentLength * std::sin(t);
