@@ -22,6 +22,10 @@ set_property(CACHE SERENE_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
 option(SERENE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SERENE_BUILD_BENCH "Build serene_bench (Google Benchmark)" ON)
 
+include(GNUInstallDirs)
+# Headers install under include/serene, included as "engine/...", "algorithms/...".
+set(SERENE_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/serene")
+
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d REQUIRED)
@@ -44,11 +48,42 @@ if(NOT SERENE_WITH_MPI STREQUAL "OFF")
   endif()
 endif()
 
+# Libraries join the exported package as serene::<name without "serene_">
+# (serene_algorithms: serene::algorithms); executables go to bin/.
+# docs/install.md describes the installed tree.
+function(serene_install)
+  foreach(target IN LISTS ARGN)
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    else()
+      string(REGEX REPLACE "^serene_" "" export_name ${target})
+      set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+      install(TARGETS ${target} EXPORT serene-targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    endif()
+  endforeach()
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(algorithms)
 add_subdirectory(experiment)
 add_subdirectory(tasks)
 add_subdirectory(apps/campaign)
+
+# The headers, as the source tree lays them out.
+install(DIRECTORY engine algorithms experiment tasks apps DESTINATION ${SERENE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp")
+# find_package(serene): the targets, and the packages their link interfaces name.
+include(CMakePackageConfigHelpers)
+set(serene_config_dir "${CMAKE_INSTALL_LIBDIR}/cmake/serene")
+install(EXPORT serene-targets NAMESPACE serene:: DESTINATION ${serene_config_dir})
+set(SERENE_PACKAGE_WITH_MPI ${MPI_CXX_FOUND})
+set(SERENE_PACKAGE_WITH_MUJOCO ${mujoco_FOUND})
+configure_package_config_file(cmake/serene-config.cmake.in "${PROJECT_BINARY_DIR}/serene-config.cmake"
+                              INSTALL_DESTINATION ${serene_config_dir})
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/serene-config-version.cmake" COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/serene-config.cmake" "${PROJECT_BINARY_DIR}/serene-config-version.cmake"
+        DESTINATION ${serene_config_dir})
 
 if(SERENE_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -6,4 +6,5 @@ target_link_libraries(serene_algorithms PUBLIC serene_engine Eigen3::Eigen PRIVA
 # otherwise split products over OpenMP threads, and its blocking (so the sums'
 # order) would depend on the thread count.
 target_compile_definitions(serene_algorithms PUBLIC EIGEN_DONT_PARALLELIZE)
+serene_install(serene_algorithms)
 add_subdirectory(bindings)

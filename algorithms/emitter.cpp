@@ -75,8 +75,7 @@ Emitter::Emitter(long id, const PolicySet& source, std::size_t row, double sigma
   ancestor_.append(source, row);
   record_.id = id;
   record_.ancestor_evaluation = ancestor_.evaluation[0];
-  record_.ancestor_bd[0] = ancestor_.bd(0)[0];
-  record_.ancestor_bd[1] = ancestor_.bd(0)[1];
+  record_.ancestor_bd.assign(ancestor_.bd(0), ancestor_.bd(0) + ancestor_.bd_dims());
   record_.ancestor_reward = ancestor_.outcomes.reward[0];
   record_.area = ancestor_.outcomes.area[0];
   record_.sigma = sigma;

@@ -32,7 +32,7 @@ struct EmitterSettings {
 struct EmitterRecord {
   long id = 0;
   long ancestor_evaluation = 0;
-  double ancestor_bd[2] = {0.0, 0.0};
+  std::vector<double> ancestor_bd;  // bd_dims values
   double ancestor_reward = 0.0;
   int area = -1;
   double sigma = 0.0;

@@ -24,10 +24,13 @@ void EvaluationBudget::evaluate(PolicySet& policies) {
   const auto start = std::chrono::steady_clock::now();
   evaluator_.evaluate(policies.genomes, policies.outcomes);
   evaluation_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (std::size_t i = 0; i < count; ++i)
-    if (!std::isfinite(policies.outcomes.bd[2 * i]) || !std::isfinite(policies.outcomes.bd[2 * i + 1]) ||
-        !std::isfinite(policies.outcomes.reward[i]))
-      throw std::runtime_error("evaluation produced a non-finite BD or reward");
+  if (policies.outcomes.bd_dims != evaluator_.problem().bd_dims())
+    throw std::logic_error("the evaluator returned BDs of " + std::to_string(policies.outcomes.bd_dims) +
+                           " dimensions for a problem of " + std::to_string(evaluator_.problem().bd_dims()));
+  for (double value : policies.outcomes.bd)
+    if (!std::isfinite(value)) throw std::runtime_error("evaluation produced a non-finite BD or reward");
+  for (double reward : policies.outcomes.reward)
+    if (!std::isfinite(reward)) throw std::runtime_error("evaluation produced a non-finite BD or reward");
 
   policies.evaluation.resize(count);
   for (std::size_t i = 0; i < count; ++i) {

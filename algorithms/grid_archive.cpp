@@ -4,20 +4,21 @@
 
 namespace serene {
 
-GridArchive::GridArchive(const ProblemInfo& problem, int cells_per_axis)
-    : grid_(problem, cells_per_axis),
+GridArchive::GridArchive(const ProblemInfo& problem)
+    : grid_(problem),
       cells_(problem.genome_size),
       occupied_(grid_.cell_count(), 0),
       batch_best_(grid_.cell_count(), -1) {
   const std::size_t cells = grid_.cell_count();
   cells_.genomes.resize(cells, problem.genome_size);
+  cells_.outcomes.bd_dims = problem.bd_dims();
   cells_.outcomes.resize(cells, 0);
   cells_.evaluation.assign(cells, -1);
 }
 
 std::vector<Insertion> GridArchive::insert(const PolicySet& batch) {
-  if (batch.genome_size() != cells_.genome_size())
-    throw std::invalid_argument("grid archive: batch genome size differs from the archive's");
+  if (batch.genome_size() != cells_.genome_size() || batch.outcomes.bd_dims != cells_.outcomes.bd_dims)
+    throw std::invalid_argument("grid archive: batch genome size or BD dimensions differ from the archive's");
   std::vector<Insertion> result(batch.size(), Insertion::rejected);
   std::vector<std::size_t> cells(batch.size());
   std::vector<std::size_t> touched;  // cells the batch reaches, in batch order

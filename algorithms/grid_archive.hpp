@@ -1,5 +1,5 @@
 #pragma once
-// MAP-Elites' archive: one elite per cell of the 50 x 50 BdGrid over the
+// MAP-Elites' archive: one elite per cell of the BdGrid (50 x 50 in 2-D) over the
 // task's BD bounds, kept as flat arrays (a PolicySet with a row per cell,
 // plus occupancy). Insertion is a batch operation.
 #include <cstdint>
@@ -23,7 +23,8 @@ enum class Insertion : std::uint8_t {
 
 class GridArchive {
  public:
-  GridArchive(const ProblemInfo& problem, int cells_per_axis = kGridCells);
+  // Over BdGrid(problem): grid_cells_per_axis(bd_dims) cells along each axis.
+  explicit GridArchive(const ProblemInfo& problem);
 
   // Within the batch only the best policy of each cell (highest reward; the
   // later one on ties) competes with the incumbent, and replaces it if its

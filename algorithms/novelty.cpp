@@ -10,25 +10,28 @@ namespace serene {
 
 namespace {
 
-// nanoflann's view of the contiguous BD buffer.
+// nanoflann's view of the contiguous BD buffer. Dims is nanoflann's
+// compile-time dimension (2: the paper tasks, as fast as a fixed-size
+// tree goes) or -1 for one known at run time only.
+template <int Dims>
 struct BdBuffer {
   const double* data;
   std::size_t count;
+  std::size_t dims;
   std::size_t kdtree_get_point_count() const { return count; }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return data[2 * i + dim]; }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return data[(Dims > 0 ? static_cast<std::size_t>(Dims) : dims) * i + dim];
+  }
   template <class Box>
   bool kdtree_get_bbox(Box&) const {
     return false;
   }
 };
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, BdBuffer>,
-                                                   BdBuffer, 2, std::size_t>;
-
-// Same arithmetic as nanoflann's L2_Simple_Adaptor: 0 + dx*dx + dy*dy.
-double squared_distance(const double* a, const double* b) {
+// Same arithmetic as nanoflann's L2_Simple_Adaptor: 0 + d0*d0 + d1*d1 + ...
+double squared_distance(const double* a, const double* b, std::size_t dims) {
   double result = 0.0;
-  for (int d = 0; d < 2; ++d) {
+  for (std::size_t d = 0; d < dims; ++d) {
     const double diff = a[d] - b[d];
     result += diff * diff;
   }
@@ -37,11 +40,12 @@ double squared_distance(const double* a, const double* b) {
 
 // Mean distance to the k nearest after leaving out `exclude` (-1: none) and
 // then the `skip` nearest of the rest.
-double brute_force(const double* bds, std::size_t count, const double* bd, long exclude, int k, std::size_t skip = 0) {
+double brute_force(const double* bds, std::size_t count, std::size_t dims, const double* bd, long exclude, int k,
+                   std::size_t skip = 0) {
   std::vector<double> squared;
   squared.reserve(count);
   for (std::size_t i = 0; i < count; ++i)
-    if (static_cast<long>(i) != exclude) squared.push_back(squared_distance(bd, bds + 2 * i));
+    if (static_cast<long>(i) != exclude) squared.push_back(squared_distance(bd, bds + dims * i, dims));
   const std::size_t used = std::min<std::size_t>(k + skip, squared.size());
   std::partial_sort(squared.begin(), squared.begin() + used, squared.end());
   return used <= skip ? 0.0 : mean_distance(squared.data() + skip, used - skip);
@@ -56,24 +60,48 @@ double mean_distance(const double* sorted_squared, std::size_t count) {
   return sum / static_cast<double>(count);
 }
 
-struct NoveltyIndex::Tree {
-  BdBuffer buffer;
-  KdTree index;
-  Tree(const double* bds, std::size_t count)
-      : buffer{bds, count}, index(2, buffer, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+class NoveltyTree {
+ public:
+  virtual ~NoveltyTree() = default;
+  // The `wanted` nearest, nearest first; returns how many were found.
+  virtual std::size_t nearest(const double* bd, std::size_t wanted, std::size_t* indices, double* squared) const = 0;
+};
+
+namespace {
+
+template <int Dims>
+struct KdTreeOf final : NoveltyTree {
+  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, BdBuffer<Dims>>,
+                                                    BdBuffer<Dims>, Dims, std::size_t>;
+  BdBuffer<Dims> buffer;
+  Index index;
+  KdTreeOf(const double* bds, std::size_t count, std::size_t dims)
+      : buffer{bds, count, dims},
+        index(static_cast<int>(dims), buffer, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
     index.buildIndex();
+  }
+  std::size_t nearest(const double* bd, std::size_t wanted, std::size_t* indices, double* squared) const override {
+    return index.knnSearch(bd, wanted, indices, squared);
   }
 };
 
-NoveltyIndex::NoveltyIndex(const double* bds, std::size_t count, int k)
-    : tree_(std::make_unique<Tree>(bds, count)), count_(count), k_(k) {
+std::unique_ptr<const NoveltyTree> make_tree(const double* bds, std::size_t count, std::size_t dims) {
+  if (dims < 1) throw std::invalid_argument("novelty needs BDs of at least one dimension");
+  if (dims == 2) return std::make_unique<KdTreeOf<2>>(bds, count, dims);
+  return std::make_unique<KdTreeOf<-1>>(bds, count, dims);
+}
+
+}  // namespace
+
+NoveltyIndex::NoveltyIndex(const double* bds, std::size_t count, std::size_t dims, int k)
+    : tree_(make_tree(bds, count, dims)), bds_(bds), count_(count), dims_(dims), k_(k) {
   if (k < 1) throw std::invalid_argument("novelty needs k >= 1");
 }
 
 NoveltyIndex::~NoveltyIndex() = default;
 
 double NoveltyIndex::of_member(std::size_t member) const {
-  return query(tree_->buffer.data + 2 * member, static_cast<long>(member));
+  return query(bds_ + dims_ * member, static_cast<long>(member));
 }
 
 double NoveltyIndex::of_point(const double* bd) const { return query(bd, kExcludeNone); }
@@ -87,7 +115,7 @@ double NoveltyIndex::query(const double* bd, long exclude) const {
   const std::size_t wanted = std::min<std::size_t>(k_ + (drops_one ? 1 : 0), count_);
   std::vector<std::size_t> indices(wanted);
   std::vector<double> squared(wanted);
-  const std::size_t found = tree_->index.knnSearch(bd, wanted, indices.data(), squared.data());
+  const std::size_t found = tree_->nearest(bd, wanted, indices.data(), squared.data());
   std::size_t kept = found;
   if (drops_one) {
     std::size_t drop = 0;  // results come nearest first
@@ -103,16 +131,18 @@ double NoveltyIndex::query(const double* bd, long exclude) const {
   return mean_distance(squared.data(), std::min<std::size_t>(kept, k_));
 }
 
-double brute_force_novelty_of_member(const double* bds, std::size_t count, std::size_t member, int k) {
-  return brute_force(bds, count, bds + 2 * member, static_cast<long>(member), k);
+double brute_force_novelty_of_member(const double* bds, std::size_t count, std::size_t dims, std::size_t member,
+                                     int k) {
+  return brute_force(bds, count, dims, bds + dims * member, static_cast<long>(member), k);
 }
 
-double brute_force_novelty_of_point(const double* bds, std::size_t count, const double* bd, int k) {
-  return brute_force(bds, count, bd, -1, k);
+double brute_force_novelty_of_point(const double* bds, std::size_t count, std::size_t dims, const double* bd, int k) {
+  return brute_force(bds, count, dims, bd, -1, k);
 }
 
-double brute_force_novelty_of_point_dropping_nearest(const double* bds, std::size_t count, const double* bd, int k) {
-  return brute_force(bds, count, bd, -1, k, 1);
+double brute_force_novelty_of_point_dropping_nearest(const double* bds, std::size_t count, std::size_t dims,
+                                                     const double* bd, int k) {
+  return brute_force(bds, count, dims, bd, -1, k, 1);
 }
 
 }  // namespace serene

@@ -12,10 +12,14 @@ namespace serene {
 
 constexpr int kNoveltyNeighbours = 15;
 
-// KD-tree (nanoflann) over a contiguous N x 2 BD buffer, which must outlive it.
+// A KD-tree of a compile-time or a run-time dimension (novelty.cpp).
+class NoveltyTree;
+
+// KD-tree (nanoflann) over a contiguous N x dims BD buffer, which must
+// outlive it. A 2-D tree has its dimension fixed at compile time.
 class NoveltyIndex {
  public:
-  NoveltyIndex(const double* bds, std::size_t count, int k = kNoveltyNeighbours);
+  NoveltyIndex(const double* bds, std::size_t count, std::size_t dims, int k = kNoveltyNeighbours);
   ~NoveltyIndex();
   NoveltyIndex(const NoveltyIndex&) = delete;
   NoveltyIndex& operator=(const NoveltyIndex&) = delete;
@@ -33,19 +37,20 @@ class NoveltyIndex {
   double query(const double* bd, long exclude) const;
   static constexpr long kExcludeNone = -1;
   static constexpr long kDropNearest = -2;
-  struct Tree;
-  std::unique_ptr<Tree> tree_;
+  std::unique_ptr<const NoveltyTree> tree_;
+  const double* bds_ = nullptr;
   std::size_t count_;
+  std::size_t dims_;
   int k_;
 };
 
 // The same definitions by exhaustive search: the tests' ground truth.
-double brute_force_novelty_of_member(const double* bds, std::size_t count, std::size_t member,
+double brute_force_novelty_of_member(const double* bds, std::size_t count, std::size_t dims, std::size_t member,
                                      int k = kNoveltyNeighbours);
-double brute_force_novelty_of_point(const double* bds, std::size_t count, const double* bd,
+double brute_force_novelty_of_point(const double* bds, std::size_t count, std::size_t dims, const double* bd,
                                     int k = kNoveltyNeighbours);
-double brute_force_novelty_of_point_dropping_nearest(const double* bds, std::size_t count, const double* bd,
-                                                     int k = kNoveltyNeighbours);
+double brute_force_novelty_of_point_dropping_nearest(const double* bds, std::size_t count, std::size_t dims,
+                                                     const double* bd, int k = kNoveltyNeighbours);
 
 // Mean of the square roots of the first `count` ascending squared distances.
 double mean_distance(const double* sorted_squared, std::size_t count);

@@ -46,7 +46,8 @@ void NoveltySearch::step(EvaluationBudget& budget) {
 
   const std::size_t candidates = parents + count;
   gather_reference_bds(reference_bds_);
-  const NoveltyIndex index(reference_bds_.data(), reference_bds_.size() / 2, settings_.novelty_k);
+  const std::size_t dims = population_.bd_dims();
+  const NoveltyIndex index(reference_bds_.data(), reference_bds_.size() / dims, dims, settings_.novelty_k);
   std::vector<double> novelty(candidates);
   for (std::size_t j = 0; j < candidates; ++j) novelty[j] = index.of_member(j);
 

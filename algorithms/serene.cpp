@@ -4,9 +4,12 @@
 #include <functional>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "algorithms/pareto.hpp"
 #include "algorithms/stagnation.hpp"
+#include "engine/bd_columns.hpp"
 
 namespace serene {
 
@@ -97,7 +100,8 @@ long Serene::bootstrap(EvaluationBudget& budget, long share) {
   // member of it); equal novelty keeps the order they were met in.
   std::vector<double> novelty(candidates_.size());
   if (!candidates_.empty()) {
-    const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), settings_.novelty_k);
+    const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), reward_archive_.bd_dims(),
+                                settings_.novelty_k);
     for (std::size_t c = 0; c < candidates_.size(); ++c) novelty[c] = rewarded.of_member(candidates_[c].row);
   }
   std::vector<std::size_t> order(candidates_.size());
@@ -139,8 +143,9 @@ long Serene::run_emitters(EvaluationBudget& budget, long share) {
   // archive, reward archive last) as it stands after the bootstraps, as in
   // the released code: one KD-tree for the whole step.
   ns_.gather_reference_bds(reference_bds_);
-  const NoveltyIndex reference(reference_bds_.data(), reference_bds_.size() / 2, settings_.novelty_k);
-  const std::size_t reward_offset = reference_bds_.size() / 2 - reward_archive_.size();
+  const std::size_t dims = ns_.population().bd_dims();
+  const NoveltyIndex reference(reference_bds_.data(), reference_bds_.size() / dims, dims, settings_.novelty_k);
+  const std::size_t reward_offset = reference_bds_.size() / dims - reward_archive_.size();
   const bool drop_nearest = serene_.novelty_exclusion == NoveltyExclusion::nearest;
   const std::function<double(const double*)> novelty = [&](const double* bd) {
     return drop_nearest ? reference.of_point_dropping_nearest(bd) : reference.of_point(bd);
@@ -171,7 +176,8 @@ long Serene::run_emitters(EvaluationBudget& budget, long share) {
 std::size_t Serene::pick_emitter() {
   // The buffer's first Pareto front on (novelty of the ancestor w.r.t. the
   // reward archive as it is now, improvement); one of it, uniformly.
-  const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), settings_.novelty_k);
+  const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), reward_archive_.bd_dims(),
+                                settings_.novelty_k);
   std::vector<std::array<double, 2>> points;
   points.reserve(emitters_.size());
   for (const Emitter& emitter : emitters_)
@@ -194,16 +200,20 @@ std::vector<EmitterRecord> Serene::emitter_records() const {
 }
 
 std::vector<NamedTable> Serene::tables() const {
-  NamedTable table{"emitters",
-                   {"emitter", "ancestor_evaluation", "ancestor_bd_x", "ancestor_bd_y", "ancestor_reward", "area",
-                    "sigma", "ancestor_novelty", "bootstrap_improvement", "improvement", "generations",
-                    "evaluations", "best_reward", "novelty_candidates", "ending"},
-                   {}};
-  for (const EmitterRecord& e : emitter_records())
-    table.rows.push_back({e.id, e.ancestor_evaluation, e.ancestor_bd[0], e.ancestor_bd[1], e.ancestor_reward,
-                          static_cast<long>(e.area), e.sigma, e.ancestor_novelty, e.bootstrap_improvement,
-                          e.improvement, e.generations, e.evaluations, e.best_reward, e.novelty_candidates,
-                          emitter_ending(e.stage)});
+  NamedTable table{"emitters", {"emitter", "ancestor_evaluation"}, {}};
+  for (const std::string& name : bd_column_names(ns_.population().bd_dims(), "ancestor_"))
+    table.columns.push_back(name);
+  table.columns.insert(table.columns.end(),
+                       {"ancestor_reward", "area", "sigma", "ancestor_novelty", "bootstrap_improvement", "improvement",
+                        "generations", "evaluations", "best_reward", "novelty_candidates", "ending"});
+  for (const EmitterRecord& e : emitter_records()) {
+    std::vector<TableCell> row{e.id, e.ancestor_evaluation};
+    row.insert(row.end(), e.ancestor_bd.begin(), e.ancestor_bd.end());
+    row.insert(row.end(), {e.ancestor_reward, static_cast<long>(e.area), e.sigma, e.ancestor_novelty,
+                           e.bootstrap_improvement, e.improvement, e.generations, e.evaluations, e.best_reward,
+                           e.novelty_candidates, emitter_ending(e.stage)});
+    table.rows.push_back(std::move(row));
+  }
   return {table};
 }
 

@@ -51,7 +51,7 @@ BENCHMARK(BM_CheckpointWrite)->Arg(500000)->Unit(benchmark::kMillisecond);
 void BM_CheckpointRead(benchmark::State& state) {
   const std::string path = scratch_path();
   write_checkpoint(path, checkpoint_of(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(read_checkpoint(path).journal.evaluations());
+  for (auto _ : state) benchmark::DoNotOptimize(read_checkpoint(path, 2).journal.evaluations());
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_CheckpointRead)->Arg(500000)->Unit(benchmark::kMillisecond);

@@ -25,7 +25,7 @@ std::vector<double> random_bds(std::size_t count) {
 void BM_NoveltyKdTree(benchmark::State& state) {
   const std::vector<double> bds = random_bds(state.range(0));
   for (auto _ : state) {
-    const NoveltyIndex index(bds.data(), bds.size() / 2);
+    const NoveltyIndex index(bds.data(), bds.size() / 2, 2);
     double sum = 0;
     for (std::size_t i = 0; i < 300; ++i) sum += index.of_member(i);
     benchmark::DoNotOptimize(sum);
@@ -38,7 +38,7 @@ void BM_NoveltyBruteForce(benchmark::State& state) {
   const std::vector<double> bds = random_bds(state.range(0));
   for (auto _ : state) {
     double sum = 0;
-    for (std::size_t i = 0; i < 300; ++i) sum += brute_force_novelty_of_member(bds.data(), bds.size() / 2, i);
+    for (std::size_t i = 0; i < 300; ++i) sum += brute_force_novelty_of_member(bds.data(), bds.size() / 2, 2, i);
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(state.iterations() * 300);

@@ -82,6 +82,7 @@ class EpisodeRunner {
   template <class Score>
   void run(const GenomeMatrix& genomes, std::size_t state_columns, Evaluations& out, const Score& score) {
     check_genome_size(settings_.task, genomes, controller_.genome_size());
+    out.bd_dims = 2;  // problem()'s square box
     out.resize(genomes.rows(), state_columns);
     const std::size_t tile_size = settings_.tile_size;
     const bool per_tile = settings_.home == BatchHome::per_tile;

@@ -100,7 +100,8 @@ std::uint64_t checksum(const std::string& bytes, std::size_t size) {
   return hash.value();
 }
 
-constexpr std::size_t kBytesPerEvaluation = 3 * 8 + 4;
+// bd_dims doubles, the reward, the area.
+std::size_t bytes_per_evaluation(std::size_t bd_dims) { return (bd_dims + 1) * 8 + 4; }
 constexpr std::size_t kBytesPerBatchHeader = 2 * 8;
 
 }  // namespace
@@ -108,7 +109,7 @@ constexpr std::size_t kBytesPerBatchHeader = 2 * 8;
 std::string encode_checkpoint(const Checkpoint& checkpoint) {
   const EvaluationJournal& journal = checkpoint.journal;
   Encoder out;
-  out.bytes().reserve(256 + journal.batches() * kBytesPerBatchHeader + journal.evaluations() * kBytesPerEvaluation);
+  out.bytes().reserve(256 + journal.batches() * kBytesPerBatchHeader + journal.evaluations() * bytes_per_evaluation(journal.bd_dims()));
   out.raw(kMagic, sizeof kMagic);
   out.u32(kCheckpointVersion);
   out.text(checkpoint.task);
@@ -122,8 +123,7 @@ std::string encode_checkpoint(const Checkpoint& checkpoint) {
     out.u64(journal.batch(b).size);
     out.u64(journal.batch(b).genome_hash);
     for (std::size_t i = 0; i < journal.batch(b).size; ++i, ++evaluation) {
-      out.f64(journal.bd()[2 * evaluation]);
-      out.f64(journal.bd()[2 * evaluation + 1]);
+      for (std::size_t d = 0; d < journal.bd_dims(); ++d) out.f64(journal.bd()[journal.bd_dims() * evaluation + d]);
       out.f64(journal.reward()[evaluation]);
       out.i32(journal.area()[evaluation]);
     }
@@ -132,7 +132,7 @@ std::string encode_checkpoint(const Checkpoint& checkpoint) {
   return std::move(out.bytes());
 }
 
-Checkpoint decode_checkpoint(const std::string& bytes) {
+Checkpoint decode_checkpoint(const std::string& bytes, std::size_t bd_dims) {
   Decoder in(bytes);
   if (bytes.size() < sizeof kMagic || bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
     throw CheckpointError("is not a SERENE checkpoint (bad magic)");
@@ -149,13 +149,13 @@ Checkpoint decode_checkpoint(const std::string& bytes) {
   checkpoint.simulated_seconds = in.f64();
   const std::uint64_t batches = in.count(kBytesPerBatchHeader);
   Evaluations outcomes;
+  outcomes.bd_dims = bd_dims;
   for (std::uint64_t b = 0; b < batches; ++b) {
-    const std::uint64_t size = in.count(kBytesPerEvaluation);
+    const std::uint64_t size = in.count(bytes_per_evaluation(bd_dims));
     const std::uint64_t genome_hash = in.u64();
     outcomes.resize(size, 0);
     for (std::size_t i = 0; i < size; ++i) {
-      outcomes.bd[2 * i] = in.f64();
-      outcomes.bd[2 * i + 1] = in.f64();
+      for (std::size_t d = 0; d < bd_dims; ++d) outcomes.bd_of(i)[d] = in.f64();
       outcomes.reward[i] = in.f64();
       outcomes.area[i] = in.i32();
     }
@@ -173,13 +173,13 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
   write_file_atomically(path, encode_checkpoint(checkpoint));
 }
 
-Checkpoint read_checkpoint(const std::string& path) {
+Checkpoint read_checkpoint(const std::string& path, std::size_t bd_dims) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError("cannot read " + path);
   std::ostringstream bytes;
   bytes << in.rdbuf();
   try {
-    return decode_checkpoint(bytes.str());
+    return decode_checkpoint(bytes.str(), bd_dims);
   } catch (const CheckpointError& error) {
     throw CheckpointError(path + " " + error.what());
   }

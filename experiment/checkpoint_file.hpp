@@ -12,9 +12,10 @@
 //   evaluations                   u64
 //   simulated seconds             f64 (time spent simulating them)
 //   batches                       u64 count, then per batch: u64 size,
-//                                 u64 genome hash, size x (f64 bd_x,
-//                                 f64 bd_y, f64 reward, i32 area)
+//                                 u64 genome hash, size x (bd_dims x
+//                                 f64 bd, f64 reward, i32 area)
 //   checksum                      u64, Hash64 of every byte before it
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -41,12 +42,14 @@ struct CheckpointError : std::runtime_error {
 };
 
 std::string encode_checkpoint(const Checkpoint& checkpoint);
-// Throws CheckpointError: bad magic, other format version, truncated, or corrupt.
-Checkpoint decode_checkpoint(const std::string& bytes);
+// The file does not record the BD's dimensions: the task gives them
+// (TaskBinding::bd_dims). Throws CheckpointError: bad magic, other format
+// version, truncated, or corrupt.
+Checkpoint decode_checkpoint(const std::string& bytes, std::size_t bd_dims);
 
 // Atomically (temporary file + rename); throws std::runtime_error.
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 // Throws CheckpointError naming the path.
-Checkpoint read_checkpoint(const std::string& path);
+Checkpoint read_checkpoint(const std::string& path, std::size_t bd_dims);
 
 }  // namespace serene

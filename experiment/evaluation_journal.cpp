@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
 #include "experiment/hash64.hpp"
 
@@ -19,6 +20,10 @@ std::uint64_t hash_genomes(const GenomeMatrix& genomes) {
 }
 
 void EvaluationJournal::append(std::uint64_t genome_hash, const Evaluations& outcomes) {
+  if (batches_.empty())
+    bd_dims_ = outcomes.bd_dims;
+  else if (outcomes.bd_dims != bd_dims_)
+    throw std::logic_error("journal: a batch's BDs have other dimensions than the earlier batches'");
   batches_.push_back({outcomes.size(), genome_hash});
   first_.push_back(reward_.size());
   bd_.insert(bd_.end(), outcomes.bd.begin(), outcomes.bd.end());
@@ -28,14 +33,15 @@ void EvaluationJournal::append(std::uint64_t genome_hash, const Evaluations& out
 
 void EvaluationJournal::copy_outcomes(std::size_t b, Evaluations& out) const {
   const std::size_t first = first_[b], size = batches_[b].size;
+  out.bd_dims = bd_dims_;
   out.resize(size, 0);
-  std::copy_n(bd_.begin() + 2 * first, 2 * size, out.bd.begin());
+  std::copy_n(bd_.begin() + bd_dims_ * first, bd_dims_ * size, out.bd.begin());
   std::copy_n(reward_.begin() + first, size, out.reward.begin());
   std::copy_n(area_.begin() + first, size, out.area.begin());
 }
 
 bool EvaluationJournal::operator==(const EvaluationJournal& other) const {
-  if (batches_.size() != other.batches_.size()) return false;
+  if (batches_.size() != other.batches_.size() || bd_dims_ != other.bd_dims_) return false;
   for (std::size_t b = 0; b < batches_.size(); ++b)
     if (batches_[b].size != other.batches_[b].size || batches_[b].genome_hash != other.batches_[b].genome_hash)
       return false;

@@ -23,11 +23,13 @@ class EvaluationJournal {
   };
 
   // Records a batch: its size and genome hash, and bd, reward and area of each
-  // genome (the final state is not needed by any algorithm).
+  // genome (the final state is not needed by any algorithm). Every batch has
+  // the first one's bd_dims; throws std::logic_error otherwise.
   void append(std::uint64_t genome_hash, const Evaluations& outcomes);
   std::size_t batches() const { return batches_.size(); }
   const Batch& batch(std::size_t b) const { return batches_[b]; }
   long evaluations() const { return static_cast<long>(reward_.size()); }
+  std::size_t bd_dims() const { return bd_dims_; }
   // The outcomes of batch b, into out (without final-state columns).
   void copy_outcomes(std::size_t b, Evaluations& out) const;
 
@@ -41,7 +43,8 @@ class EvaluationJournal {
  private:
   std::vector<Batch> batches_;
   std::vector<std::size_t> first_;  // index of each batch's first evaluation
-  std::vector<double> bd_;          // 2 per evaluation
+  std::size_t bd_dims_ = 2;
+  std::vector<double> bd_;          // bd_dims_ per evaluation
   std::vector<double> reward_;
   std::vector<int> area_;
 };

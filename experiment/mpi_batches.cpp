@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <stdexcept>
@@ -21,13 +22,18 @@ struct BatchHeader {
   long long rows = 0;
   long long genome_size = 0;
   long long state_columns = 0;
+  long long bd_dims = 0;
 };
 
-void broadcast(BatchHeader& header) { MPI_Bcast(&header, 4, MPI_LONG_LONG, 0, MPI_COMM_WORLD); }
+void broadcast(BatchHeader& header) { MPI_Bcast(&header, 5, MPI_LONG_LONG, 0, MPI_COMM_WORLD); }
 
-// A slice's outcome on the wire: a status word (0: evaluated), then per row
-// bd_x, bd_y, reward, area (exact in a double), and the final state.
-std::size_t row_width(std::size_t state_columns) { return 4 + state_columns; }
+// What a row of a slice's outcome holds.
+struct RowShape {
+  std::size_t bd_dims;
+  std::size_t state_columns;
+  // On the wire: the BD, reward, area (exact in a double), then the final state.
+  std::size_t width() const { return bd_dims + 2 + state_columns; }
+};
 
 int mpi_count(std::size_t count) {
   if (count > static_cast<std::size_t>(INT_MAX))
@@ -57,23 +63,23 @@ Layout layout(const std::vector<std::size_t>& slices, std::size_t per_row, std::
 // Evaluates one slice and packs its outcome; on failure, sets the status word
 // and returns the reason in `failure`.
 std::vector<double> evaluate_slice(BatchEvaluator* local, const std::string& setup_error, const GenomeMatrix& slice,
-                                   std::size_t state_columns, std::string& failure) {
-  const std::size_t width = row_width(state_columns);
+                                   const RowShape& shape, std::string& failure) {
+  const std::size_t width = shape.width(), state_columns = shape.state_columns, dims = shape.bd_dims;
   std::vector<double> packed(1 + slice.rows() * width, 0.0);
   try {
     if (!local) throw std::runtime_error(setup_error);
-    if (local->problem().genome_size != slice.genome_size() || local->final_state_columns().size() != state_columns)
-      throw std::runtime_error("this rank runs another task than rank 0 (genome size or final state differs)");
+    if (local->problem().genome_size != slice.genome_size() || local->final_state_columns().size() != state_columns ||
+        local->problem().bd_dims() != dims)
+      throw std::runtime_error("this rank runs another task than rank 0 (genome size, final state or BD differs)");
     if (slice.rows() == 0) return packed;
     Evaluations outcomes;
     local->evaluate(slice, outcomes);
     for (std::size_t i = 0; i < slice.rows(); ++i) {
       double* row = packed.data() + 1 + i * width;
-      row[0] = outcomes.bd[2 * i];
-      row[1] = outcomes.bd[2 * i + 1];
-      row[2] = outcomes.reward[i];
-      row[3] = outcomes.area[i];
-      for (std::size_t c = 0; c < state_columns; ++c) row[4 + c] = outcomes.final_state[i * state_columns + c];
+      std::copy_n(outcomes.bd_of(i), dims, row);
+      row[dims] = outcomes.reward[i];
+      row[dims + 1] = outcomes.area[i];
+      std::copy_n(outcomes.final_state.data() + i * state_columns, state_columns, row + dims + 2);
     }
   } catch (const std::exception& error) {
     failure = error.what();
@@ -119,19 +125,20 @@ void SpreadEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
 
 void SpreadEvaluator::spread(const GenomeMatrix& genomes, Evaluations& out) {
   const std::size_t rows = genomes.rows(), genome_size = genomes.genome_size();
-  const std::size_t columns = local_.final_state_columns().size(), width = row_width(columns);
+  const RowShape shape{local_.problem().bd_dims(), local_.final_state_columns().size()};
+  const std::size_t columns = shape.state_columns, dims = shape.bd_dims, width = shape.width();
   const std::vector<std::size_t> slices = slice_rows(rows, ranks_);
   const Layout genes = layout(slices, genome_size, 0), outcomes = layout(slices, width, 1);
 
   BatchHeader header{kEvaluate, static_cast<long long>(rows), static_cast<long long>(genome_size),
-                     static_cast<long long>(columns)};
+                     static_cast<long long>(columns), static_cast<long long>(dims)};
   broadcast(header);
   GenomeMatrix own(slices[0], genome_size);
   MPI_Scatterv(genomes.data(), genes.counts.data(), genes.offsets.data(), MPI_DOUBLE, own.data(), genes.counts[0],
                MPI_DOUBLE, 0, MPI_COMM_WORLD);
   // Rank 0's own failure waits for the gather: the workers are inside it.
   std::string failure;
-  const std::vector<double> own_packed = evaluate_slice(&local_, "", own, columns, failure);
+  const std::vector<double> own_packed = evaluate_slice(&local_, "", own, shape, failure);
   std::vector<double> packed(outcomes.total);
   MPI_Gatherv(own_packed.data(), outcomes.counts[0], MPI_DOUBLE, packed.data(), outcomes.counts.data(),
               outcomes.offsets.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
@@ -142,17 +149,17 @@ void SpreadEvaluator::spread(const GenomeMatrix& genomes, Evaluations& out) {
     }
   if (!failure.empty()) throw std::runtime_error(failure);
 
+  out.bd_dims = dims;
   out.resize(rows, columns);
   std::size_t i = 0;
   for (int r = 0; r < ranks_; ++r) {
     const double* slice = packed.data() + outcomes.offsets[r] + 1;
     for (std::size_t k = 0; k < slices[r]; ++k, ++i) {
       const double* row = slice + k * width;
-      out.bd[2 * i] = row[0];
-      out.bd[2 * i + 1] = row[1];
-      out.reward[i] = row[2];
-      out.area[i] = static_cast<int>(row[3]);
-      for (std::size_t c = 0; c < columns; ++c) out.final_state[i * columns + c] = row[4 + c];
+      std::copy_n(row, dims, out.bd_of(i));
+      out.reward[i] = row[dims];
+      out.area[i] = static_cast<int>(row[dims + 1]);
+      std::copy_n(row + dims + 2, columns, out.final_state.data() + i * columns);
     }
   }
 }
@@ -163,12 +170,12 @@ void serve_spread_batches(BatchEvaluator* local, const std::string& setup_error,
     broadcast(header);
     if (header.command == kStop) return;
     const std::vector<std::size_t> slices = slice_rows(static_cast<std::size_t>(header.rows), ranks);
-    const std::size_t columns = static_cast<std::size_t>(header.state_columns);
+    const RowShape shape{static_cast<std::size_t>(header.bd_dims), static_cast<std::size_t>(header.state_columns)};
     GenomeMatrix slice(slices[rank], static_cast<std::size_t>(header.genome_size));
     MPI_Scatterv(nullptr, nullptr, nullptr, MPI_DOUBLE, slice.data(), mpi_count(slice.rows() * slice.genome_size()),
                  MPI_DOUBLE, 0, MPI_COMM_WORLD);
     std::string failure;
-    const std::vector<double> packed = evaluate_slice(local, setup_error, slice, columns, failure);
+    const std::vector<double> packed = evaluate_slice(local, setup_error, slice, shape, failure);
     MPI_Gatherv(packed.data(), mpi_count(packed.size()), MPI_DOUBLE, nullptr, nullptr, nullptr, MPI_DOUBLE, 0,
                 MPI_COMM_WORLD);
     if (!failure.empty())

@@ -2,9 +2,23 @@
 
 #include <sstream>
 
+#include "engine/bd_columns.hpp"
 #include "experiment/csv.hpp"
 
 namespace serene {
+
+namespace {
+
+// "bd_x,bd_y," (docs/cli.md) or "bd0,bd1,bd2," ...
+void write_bd_header(std::ostream& out, std::size_t bd_dims) {
+  for (const std::string& name : bd_column_names(bd_dims)) out << name << ',';
+}
+
+void write_bd(std::ostream& out, const double* bd, std::size_t bd_dims) {
+  for (std::size_t d = 0; d < bd_dims; ++d) out << format_exact(bd[d]) << ',';
+}
+
+}  // namespace
 
 std::string metrics_csv(const std::vector<MetricsRow>& rows, int reward_areas,
                         const std::vector<std::string>& phase_names) {
@@ -51,12 +65,13 @@ std::string table_csv(const NamedTable& table) {
 std::string policies_csv(const PolicySet& policies) {
   std::ostringstream out;
   for (std::size_t g = 0; g < policies.genome_size(); ++g) out << 'g' << g << ',';
-  out << "bd_x,bd_y,reward,area,evaluation\n";
+  write_bd_header(out, policies.bd_dims());
+  out << "reward,area,evaluation\n";
   for (std::size_t i = 0; i < policies.size(); ++i) {
     const double* genome = policies.genomes.row(i);
     for (std::size_t g = 0; g < policies.genome_size(); ++g) out << format_exact(genome[g]) << ',';
-    out << format_exact(policies.bd(i)[0]) << ',' << format_exact(policies.bd(i)[1]) << ','
-        << format_exact(policies.outcomes.reward[i]) << ',' << policies.outcomes.area[i] << ','
+    write_bd(out, policies.bd(i), policies.bd_dims());
+    out << format_exact(policies.outcomes.reward[i]) << ',' << policies.outcomes.area[i] << ','
         << policies.evaluation[i] << '\n';
   }
   return out.str();
@@ -64,12 +79,13 @@ std::string policies_csv(const PolicySet& policies) {
 
 std::string replay_csv(const Evaluations& results, const std::vector<std::string>& state_columns) {
   std::ostringstream out;
-  out << "bd_x,bd_y,reward,area";
+  write_bd_header(out, results.bd_dims);
+  out << "reward,area";
   for (const std::string& column : state_columns) out << ',' << column;
   out << '\n';
   for (std::size_t i = 0; i < results.size(); ++i) {
-    out << format_exact(results.bd[2 * i]) << ',' << format_exact(results.bd[2 * i + 1]) << ','
-        << format_exact(results.reward[i]) << ',' << results.area[i];
+    write_bd(out, results.bd_of(i), results.bd_dims);
+    out << format_exact(results.reward[i]) << ',' << results.area[i];
     for (std::size_t c = 0; c < results.state_columns; ++c)
       out << ',' << format_exact(results.final_state[i * results.state_columns + c]);
     out << '\n';

@@ -55,7 +55,7 @@ void RunMetrics::observe(const Evaluations& batch, bool exploration) {
 }
 
 void RunMetrics::observe(const Evaluations& batch, std::size_t i, bool exploration) {
-  const std::size_t cell = grid_.cell_of(&batch.bd[2 * i]);
+  const std::size_t cell = grid_.cell_of(batch.bd_of(i));
   ++cell_counts_[cell];
   if (exploration) ++exploration_cell_counts_[cell];
   const int area = batch.area[i];

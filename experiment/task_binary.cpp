@@ -266,7 +266,7 @@ Checkpoint prepare_resume(CLI::App& app, RunConfig& config, const TaskBinding& t
   if (!fs::exists(path, error)) throw UsageError(dir + " holds no checkpoint (no " + path + ")");
   Checkpoint checkpoint;
   try {
-    checkpoint = read_checkpoint(path);
+    checkpoint = read_checkpoint(path, task.bd_dims);
   } catch (const CheckpointError& bad) {
     throw UsageError(bad.what());
   }
@@ -338,6 +338,8 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
     const std::unique_ptr<BatchEvaluator> evaluator = as_usage_error([&] {
       return task.make_evaluator(TaskRuntime{config.threads, config.episode_steps, config.search.seed}, config.own);
     });
+    if (evaluator->problem().bd_dims() != task.bd_dims)
+      throw std::logic_error("serene_" + task.name + ": the task's binding and its evaluator disagree on bd_dims");
     if (!world.is_root()) {
       world.serve(evaluator.get(), "");
       return 0;

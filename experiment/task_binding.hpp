@@ -4,6 +4,7 @@
 // settings live in the run's PluginSettings, so a binding holds no state and
 // runs side by side (serene_campaign) never share any.
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -27,6 +28,9 @@ struct TaskRuntime {
 struct TaskBinding {
   std::string name;  // "redarm": the binary is serene_<name>
   int default_episode_steps = 0;
+  // Its BD's dimensions, as its evaluator's problem() has them: --resume
+  // reads the checkpoint before the evaluator exists.
+  std::size_t bd_dims = 2;
   // Registers the task's own flags, bound to its settings in `own`.
   std::function<void(CLI::App& app, PluginSettings& own)> add_options;
   // The task's settings and constants, for config.json's "task_settings";

@@ -194,8 +194,8 @@ TEST(AntmazeEvaluator, ANonFiniteControlIsAnError) {
 TEST(AntmazeEvaluator, ProblemInfo) {
   const AntmazeEvaluator evaluator(shipped_model(), AntmazeSettings{});
   EXPECT_EQ(evaluator.problem().genome_size, 574u);
-  EXPECT_EQ(evaluator.problem().bd_lower, (std::array<double, 2>{-0.5, -0.5}));
-  EXPECT_EQ(evaluator.problem().bd_upper, (std::array<double, 2>{0.5, 0.5}));
+  EXPECT_EQ(evaluator.problem().bd_lower, (std::vector<double>{-0.5, -0.5}));
+  EXPECT_EQ(evaluator.problem().bd_upper, (std::vector<double>{0.5, 0.5}));
   EXPECT_EQ(evaluator.problem().reward_areas, 2);
   EXPECT_EQ(evaluator.final_state_columns(), (std::vector<std::string>{"x", "y"}));
 }

@@ -49,7 +49,7 @@ void keep_only_the_checkpoint(const fs::path& dir) {
 }
 
 long checkpointed_evaluations(const fs::path& dir) {
-  return read_checkpoint((dir / kCheckpointFileName).string()).journal.evaluations();
+  return read_checkpoint((dir / kCheckpointFileName).string(), 2).journal.evaluations();
 }
 
 void expect_same_results(const std::map<std::string, std::string>& actual,
@@ -145,7 +145,7 @@ TEST_F(RedarmCheckpoints, EveryOtherAlgorithmResumedEqualsTheUninterruptedRun) {
 // journal up to there (the other fields do not change over a run).
 void roll_back_checkpoint(const fs::path& dir, long evaluations) {
   const std::string path = (dir / kCheckpointFileName).string();
-  Checkpoint later = read_checkpoint(path);
+  Checkpoint later = read_checkpoint(path, 2);
   Checkpoint earlier = later;
   earlier.journal = EvaluationJournal{};
   Evaluations batch;

@@ -41,7 +41,7 @@ Checkpoint awkward_checkpoint() {
 
 std::string error_of(const std::string& bytes) {
   try {
-    decode_checkpoint(bytes);
+    decode_checkpoint(bytes, 2);
   } catch (const CheckpointError& error) {
     return error.what();
   }
@@ -51,7 +51,7 @@ std::string error_of(const std::string& bytes) {
 TEST(CheckpointFile, RoundTripIsBitExact) {
   const Checkpoint original = awkward_checkpoint();
   const std::string bytes = encode_checkpoint(original);
-  const Checkpoint read = decode_checkpoint(bytes);
+  const Checkpoint read = decode_checkpoint(bytes, 2);
   EXPECT_EQ(read.task, original.task);
   EXPECT_EQ(read.algorithm, original.algorithm);
   EXPECT_EQ(read.settings, original.settings);

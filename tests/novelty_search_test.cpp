@@ -82,7 +82,7 @@ TEST(NoveltySearch, SurvivorsAreTheMostNovelOfParentsAndOffspring) {
     std::vector<long> evaluation(parents.evaluation);
     evaluation.insert(evaluation.end(), offspring.evaluation.begin(), offspring.evaluation.end());
     for (std::size_t j = 0; j < candidates; ++j)
-      novelty[j] = brute_force_novelty_of_member(reference.data(), reference.size() / 2, j);
+      novelty[j] = brute_force_novelty_of_member(reference.data(), reference.size() / 2, 2, j);
     // The survivors' recorded novelty is the brute-force one, and no rejected
     // candidate is more novel than the least novel survivor.
     double weakest_survivor = 1e300;

@@ -137,7 +137,7 @@ TEST(Nsga2, SurvivorsAreTheNonDominatedSortOfParentsAndOffspring) {
       const bool parent = j < parents.size();
       const PolicySet& from = parent ? parents : offspring;
       const std::size_t i = parent ? j : j - parents.size();
-      objectives.push_back({brute_force_novelty_of_member(reference.data(), reference.size() / 2, j),
+      objectives.push_back({brute_force_novelty_of_member(reference.data(), reference.size() / 2, 2, j),
                             from.outcomes.reward[i]});
       evaluation.push_back(from.evaluation[i]);
     }

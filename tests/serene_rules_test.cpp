@@ -176,17 +176,17 @@ TEST(NoveltyOfOutsidePoints, DroppingTheNearestIsTheReleasedCodesRule) {
   Random random(4);
   std::vector<double> bds(2 * 60);
   for (double& x : bds) x = random.uniform();
-  const NoveltyIndex index(bds.data(), 60);
+  const NoveltyIndex index(bds.data(), 60, 2);
   for (int q = 0; q < 20; ++q) {
     const double point[2] = {random.uniform(), random.uniform()};
     const double dropped = index.of_point_dropping_nearest(point);
-    EXPECT_EQ(dropped, brute_force_novelty_of_point_dropping_nearest(bds.data(), 60, point));
+    EXPECT_EQ(dropped, brute_force_novelty_of_point_dropping_nearest(bds.data(), 60, 2, point));
     EXPECT_GT(dropped, index.of_point(point));  // the nearest neighbour is the smallest distance
   }
   // For a member both rules drop the member itself.
   for (std::size_t m = 0; m < 60; m += 7) EXPECT_EQ(index.of_point_dropping_nearest(&bds[2 * m]), index.of_member(m));
   const double lone[2] = {0.5, 0.5};
-  EXPECT_EQ(NoveltyIndex(bds.data(), 1).of_point_dropping_nearest(lone), 0.0);
+  EXPECT_EQ(NoveltyIndex(bds.data(), 1, 2).of_point_dropping_nearest(lone), 0.0);
 }
 
 TEST(EvaluationBudget, CountsEvaluationsPerPhase) {

@@ -3,3 +3,4 @@
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(serene_algorithm_bindings STATIC ${binding_sources})
 target_link_libraries(serene_algorithm_bindings PUBLIC serene_algorithms CLI11::CLI11 nlohmann_json::nlohmann_json)
+serene_install(serene_algorithm_bindings)

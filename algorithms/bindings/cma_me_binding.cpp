@@ -42,9 +42,9 @@ AlgorithmBinding cma_me_binding() {
     if (!(cma_me.sigma0 > 0) || !std::isfinite(cma_me.sigma0))
       throw std::invalid_argument("--cmame-sigma0 must be a positive number");
   };
-  binding.describe = [](const PluginSettings& own, const ProblemInfo&, nlohmann::json& algorithm_settings) {
+  binding.describe = [](const PluginSettings& own, const ProblemInfo& problem, nlohmann::json& algorithm_settings) {
     const CmaMeSettings cma_me = own.value<CmaMeSettings>();
-    algorithm_settings["map_elites"] = {{"grid_cells_per_axis", kGridCells},
+    algorithm_settings["map_elites"] = {{"grid_cells_per_axis", grid_cells_per_axis(problem.bd_dims())},
                                         {"initial", own.value<MapElitesSettings>().initial}};
     algorithm_settings["cma_me"] = {
         {"emitters", cma_me.emitters},

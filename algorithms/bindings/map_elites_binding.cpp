@@ -24,10 +24,10 @@ AlgorithmBinding map_elites_binding() {
     if (map_elites.initial < 1) throw std::invalid_argument("--me-initial must be at least 1");
     if (map_elites.batch < 1) throw std::invalid_argument("--me-batch must be at least 1");
   };
-  binding.describe = [](const PluginSettings& own, const ProblemInfo&, nlohmann::json& algorithm_settings) {
+  binding.describe = [](const PluginSettings& own, const ProblemInfo& problem, nlohmann::json& algorithm_settings) {
     const MapElitesSettings map_elites = own.value<MapElitesSettings>();
     algorithm_settings["map_elites"] = {
-        {"grid_cells_per_axis", kGridCells}, {"initial", map_elites.initial}, {"batch", map_elites.batch}};
+        {"grid_cells_per_axis", grid_cells_per_axis(problem.bd_dims())}, {"initial", map_elites.initial}, {"batch", map_elites.batch}};
   };
   binding.read = [](const nlohmann::json& algorithm_settings, PluginSettings& own) {
     const nlohmann::json& stored = algorithm_settings.at("map_elites");

@@ -18,3 +18,4 @@ endif()
 
 add_executable(serene_campaign main.cpp)
 target_link_libraries(serene_campaign PRIVATE serene_campaign_lib)
+serene_install(serene_campaign_lib serene_campaign)

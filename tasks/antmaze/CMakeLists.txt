@@ -21,7 +21,8 @@ add_library(serene_task_antmaze STATIC
   reset_noise.cpp
 )
 target_link_libraries(serene_task_antmaze PUBLIC serene_engine mujoco::mujoco)
-# The model ships with the project (default_model_path()); --model points elsewhere.
+# The model ships with the project (default_model_path(): installed, share/serene);
+# --model points elsewhere.
 target_compile_definitions(serene_task_antmaze PRIVATE
   SERENE_ANTMAZE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze.xml")
 
@@ -32,3 +33,5 @@ set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_antmaze)
 
 add_executable(serene_antmaze main.cpp)
 target_link_libraries(serene_antmaze PRIVATE serene_binding_antmaze)
+serene_install(serene_task_antmaze serene_binding_antmaze serene_antmaze)
+install(FILES assets/ant_maze.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/serene)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/asset_path.hpp"
+
 #include "tasks/antmaze/antmaze_spec.hpp"
 
 namespace serene::antmaze {
@@ -22,7 +24,7 @@ std::string one_line(std::string text) {
 
 }  // namespace
 
-const char* default_model_path() { return SERENE_ANTMAZE_MODEL; }
+std::string default_model_path() { return find_asset("ant_maze.xml", SERENE_ANTMAZE_MODEL); }
 
 AntModel::AntModel(const std::string& path) : model_(nullptr, mj_deleteModel) {
   mju_user_warning = ignore_warning;

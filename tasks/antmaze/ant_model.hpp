@@ -8,8 +8,8 @@
 
 namespace serene::antmaze {
 
-// The model that ships with the project (assets/ant_maze.xml).
-const char* default_model_path();
+// The model that ships with the project (assets/ant_maze.xml; installed: share/serene).
+std::string default_model_path();
 
 class AntModel {
  public:

@@ -24,6 +24,7 @@ set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_curling)
 
 add_executable(serene_curling main.cpp)
 target_link_libraries(serene_curling PRIVATE serene_binding_curling)
+serene_install(serene_task_curling serene_binding_curling serene_curling)
 
 # The SoA physics has no original to match bit for bit, and -O3 changes no value here
 # (no fast-math, no contraction: the same run files, checked): 1 to 10 % faster (bench/README.md, "Curling").

@@ -6,7 +6,8 @@ add_library(serene_task_hardmaze STATIC
   robot_motion.cpp
 )
 target_link_libraries(serene_task_hardmaze PUBLIC serene_engine)
-# The maze ships with the project (default_map_path()); --map points elsewhere.
+# The maze ships with the project (default_map_path(): installed, share/serene);
+# --map points elsewhere.
 target_compile_definitions(serene_task_hardmaze PRIVATE
   SERENE_HARDMAZE_MAP="${CMAKE_CURRENT_SOURCE_DIR}/assets/maze_hard.pbm")
 
@@ -17,3 +18,5 @@ set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_hardmaze
 
 add_executable(serene_hardmaze main.cpp)
 target_link_libraries(serene_hardmaze PRIVATE serene_binding_hardmaze)
+serene_install(serene_task_hardmaze serene_binding_hardmaze serene_hardmaze)
+install(FILES assets/maze_hard.pbm DESTINATION ${CMAKE_INSTALL_DATADIR}/serene)

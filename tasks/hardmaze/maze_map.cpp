@@ -4,9 +4,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/asset_path.hpp"
+
 namespace serene::hardmaze {
 
-const char* default_map_path() { return SERENE_HARDMAZE_MAP; }
+std::string default_map_path() { return find_asset("maze_hard.pbm", SERENE_HARDMAZE_MAP); }
 
 MazeMap::MazeMap(const PbmImage& image, float world_size)
     : size_(image.width),

@@ -3,6 +3,7 @@
 // world, origin top-left, y down, pixels outside the image are walls.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "tasks/hardmaze/pbm_image.hpp"
@@ -17,8 +18,8 @@ inline int round_half_away(float v) {
   return truncated + (fraction >= 0.5f) - (fraction <= -0.5f);
 }
 
-// The maze bitmap shipped in tasks/hardmaze/assets.
-const char* default_map_path();
+// The maze bitmap shipped in tasks/hardmaze/assets (installed: share/serene).
+std::string default_map_path();
 
 class MazeMap {
  public:

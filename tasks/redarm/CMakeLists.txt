@@ -12,3 +12,4 @@ set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_redarm) 
 
 add_executable(serene_redarm main.cpp)
 target_link_libraries(serene_redarm PRIVATE serene_binding_redarm)
+serene_install(serene_task_redarm serene_binding_redarm serene_redarm)
