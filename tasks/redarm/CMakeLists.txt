@@ -24,3 +24,4 @@ option(SERENE_ARM_X86_64_V3 "Build the arm's step for x86-64-v3 (same results, f
 if(SERENE_ARM_X86_64_V3)
   set_source_files_properties(arm_kinematics.cpp arm_batch.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3;-march=x86-64-v3>")
 endif()
+serene_install(serene_task_redarm serene_binding_redarm serene_redarm)
