@@ -34,6 +34,8 @@ class MetricsLog : public BudgetObserver {
   const std::vector<MetricsRow>& rows() const { return rows_; }
   const std::vector<std::string>& phase_names() const { return phases_.names(); }
   const RunMetrics& metrics() const { return metrics_; }
+  // The row as of now, between batches (the Python module's metrics).
+  MetricsRow row() const;
 
  private:
   long row_every_;
@@ -42,8 +44,6 @@ class MetricsLog : public BudgetObserver {
   RunMetrics metrics_;
   PhaseCounts phases_;
   std::vector<MetricsRow> rows_;
-
-  MetricsRow row() const;
 };
 
 }  // namespace serene

@@ -20,6 +20,24 @@ RunConfig default_run_config(const TaskBinding& task, const RankWorld& world) {
   return config;
 }
 
+void add_search_options(CLI::App& app, AlgorithmSettings& search) {
+  app.add_option("--pop-size", search.population, "Population size M (RND: genomes per generation)")
+      ->transform(whole_number_in(1))
+      ->capture_default_str();
+  app.add_option("--offspring-per-parent", search.offspring_per_parent, "Offspring per parent m")
+      ->transform(whole_number_in(1))
+      ->capture_default_str();
+  app.add_option("--sigma", search.sigma, "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
+      ->capture_default_str();
+  app.add_option("--archive-additions", search.archive_additions,
+                 "Policies added to the novelty archive per generation N_Q")
+      ->transform(whole_number_in(0))
+      ->capture_default_str();
+  app.add_option("--novelty-k", search.novelty_k, "Nearest neighbours k of the novelty")
+      ->transform(whole_number_in(1))
+      ->capture_default_str();
+}
+
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) {
   app.add_option("--algo", config.algorithm, "Search algorithm: " + [] {
     std::string names;
@@ -54,24 +72,18 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   app.add_option("--resume", config.resume,
                  "Continue the run in this folder from its checkpoint, with its own settings "
                  "(--threads may change; other flags given must agree)");
-  AlgorithmSettings& search = config.search;
-  app.add_option("--pop-size", search.population, "Population size M (RND: genomes per generation)")
-      ->transform(whole_number_in(1))
-      ->capture_default_str();
-  app.add_option("--offspring-per-parent", search.offspring_per_parent, "Offspring per parent m")
-      ->transform(whole_number_in(1))
-      ->capture_default_str();
-  app.add_option("--sigma", search.sigma, "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
-      ->capture_default_str();
-  app.add_option("--archive-additions", search.archive_additions,
-                 "Policies added to the novelty archive per generation N_Q")
-      ->transform(whole_number_in(0))
-      ->capture_default_str();
-  app.add_option("--novelty-k", search.novelty_k, "Nearest neighbours k of the novelty")
-      ->transform(whole_number_in(1))
-      ->capture_default_str();
+  add_search_options(app, config.search);
   for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(app, config.own);
   if (task.add_options) task.add_options(app, config.own);
+}
+
+void check_search_settings(const AlgorithmSettings& search) {
+  const auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
+  if (search.population < 1) fail("--pop-size must be at least 1");
+  if (search.offspring_per_parent < 1) fail("--offspring-per-parent must be at least 1");
+  if (!(search.sigma > 0) || !std::isfinite(search.sigma)) fail("--sigma must be a positive number");
+  if (search.archive_additions < 0) fail("--archive-additions must not be negative");
+  if (search.novelty_k < 1) fail("--novelty-k must be at least 1");
 }
 
 void check_run_config(const RunConfig& config) {
@@ -84,12 +96,7 @@ void check_run_config(const RunConfig& config) {
   if (config.budget <= 0)
     fail("--budget must be a positive number of evaluations (got " + std::to_string(config.budget) + ")");
   if (config.metrics_every <= 0) fail("--metrics-every must be positive");
-  const AlgorithmSettings& search = config.search;
-  if (search.population < 1) fail("--pop-size must be at least 1");
-  if (search.offspring_per_parent < 1) fail("--offspring-per-parent must be at least 1");
-  if (!(search.sigma > 0) || !std::isfinite(search.sigma)) fail("--sigma must be a positive number");
-  if (search.archive_additions < 0) fail("--archive-additions must not be negative");
-  if (search.novelty_k < 1) fail("--novelty-k must be at least 1");
+  check_search_settings(config.search);
   for (const AlgorithmBinding& binding : algorithm_bindings()) binding.check(config.own);
 }
 

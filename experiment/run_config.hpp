@@ -41,7 +41,12 @@ RunConfig default_run_config(const TaskBinding& task, const RankWorld& world);
 // bound to `config`, which must outlive `app`.
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task);
 
+// The flags of the settings every algorithm shares (--pop-size, --sigma, ...),
+// bound to `search`; the Python module takes them as keyword arguments.
+void add_search_options(CLI::App& app, AlgorithmSettings& search);
+
 // Throws std::invalid_argument naming the flag of the first bad setting.
+void check_search_settings(const AlgorithmSettings& search);
 void check_run_config(const RunConfig& config);
 
 // config.json: the settings as resolved for the task's problem.

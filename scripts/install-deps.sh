@@ -11,6 +11,7 @@ packages=(
   libmujoco-dev
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy
+  pybind11-dev python3-dev python3-pytest
 )
 
 missing=()

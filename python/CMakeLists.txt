@@ -1,0 +1,65 @@
+# The Python module serene (docs/python.md): the extension serene._core over
+# the task and algorithm bindings, and the package's Python files beside it in
+# build/python/serene, so that PYTHONPATH=build/python imports it.
+pybind11_add_module(serene_python_core
+  src/ask_tell_run.cpp
+  src/array_seam.cpp
+  src/flag_settings.cpp
+  src/module.cpp
+)
+set_target_properties(serene_python_core PROPERTIES
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/serene)
+target_link_libraries(serene_python_core PRIVATE serene_campaign_lib)
+if(mujoco_FOUND)
+  target_compile_definitions(serene_python_core PRIVATE SERENE_WITH_ANTMAZE)
+endif()
+
+# The module is a shared library: the project's static libraries it links are
+# built position-independent (the task binaries link the same objects; their
+# results are unchanged, run files compared). Executables keep their flags.
+function(serene_position_independent target)
+  get_target_property(type ${target} TYPE)
+  get_target_property(imported ${target} IMPORTED)
+  get_target_property(done ${target} POSITION_INDEPENDENT_CODE)
+  if(imported OR done OR NOT type STREQUAL "STATIC_LIBRARY")
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  get_target_property(links ${target} LINK_LIBRARIES)
+  foreach(link IN LISTS links)
+    if(TARGET ${link})
+      serene_position_independent(${link})
+    endif()
+  endforeach()
+endfunction()
+serene_position_independent(serene_campaign_lib)
+
+file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serene/*)
+set(copied_package_files)
+foreach(source IN LISTS package_files)
+  get_filename_component(file_name "${source}" NAME)
+  set(copy "${CMAKE_CURRENT_BINARY_DIR}/serene/${file_name}")
+  add_custom_command(OUTPUT "${copy}" COMMAND ${CMAKE_COMMAND} -E copy_if_different "${source}" "${copy}"
+                     DEPENDS "${source}")
+  list(APPEND copied_package_files "${copy}")
+endforeach()
+add_custom_target(serene_python_package ALL DEPENDS ${copied_package_files})
+add_dependencies(serene_python_core serene_python_package)
+
+if(SERENE_BUILD_TESTS)
+  # pytest compares against the CLI binaries of this build tree, which it finds
+  # through SERENE_BUILD_DIR; the examples run with a small budget.
+  set(python_environment "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "SERENE_BUILD_DIR=${PROJECT_BINARY_DIR}"
+                         "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME python.pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${python_environment}")
+  file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.py)
+  foreach(example IN LISTS examples)
+    get_filename_component(example_name "${example}" NAME_WE)
+    add_test(NAME python.example.${example_name} COMMAND ${Python_EXECUTABLE} ${example})
+    set_tests_properties(python.example.${example_name} PROPERTIES
+                         ENVIRONMENT "${python_environment};SERENE_EXAMPLE_BUDGET=2000")
+  endforeach()
+endif()

@@ -1,0 +1,171 @@
+"""The search algorithms, each with an ask/tell interface.
+
+``ask()`` returns the next batch of genomes the algorithm wants evaluated (None
+once the budget is spent), ``tell(evaluations)`` gives their outcomes, row for row.
+The algorithm keeps the loop of its task binary (it runs on a thread of its own and
+waits between ask and tell), so a run told the outcomes of one of the project's
+tasks is, archive for archive, the run of that task's binary with the same seed and
+settings.
+
+Settings are the binary's flags as keywords: ``--pop-size 50`` is ``pop_size=50``,
+``--chunk-size 2000`` is ``chunk_size=2000``; the shared ones (pop_size,
+offspring_per_parent, sigma, archive_additions, novelty_k) and the algorithm's own.
+A setting left out keeps the binary's default; an unknown one is a ValueError.
+"""
+import json
+from typing import Any, Callable, Dict, Optional, Tuple, Union
+
+import numpy as np
+
+from serene import _core
+from serene._seam import Evaluations, Problem
+from serene._tables import archive_key, parse_table
+
+
+class Archive:
+    """An archive the algorithm returns: genomes[n, p], bd[n, d], reward[n],
+    area[n] and evaluation[n] (the index of the evaluation that made each policy)."""
+
+    def __init__(self, arrays: Dict[str, np.ndarray]):
+        self.genomes: np.ndarray = arrays["genomes"]
+        self.bd: np.ndarray = arrays["bd"]
+        self.reward: np.ndarray = arrays["reward"]
+        self.area: np.ndarray = arrays["area"]
+        self.evaluation: np.ndarray = arrays["evaluation"]
+
+    def __len__(self) -> int:
+        return len(self.reward)
+
+    def __repr__(self) -> str:
+        return "Archive(size=%d)" % len(self)
+
+
+Evaluator = Union[Callable[[np.ndarray], Evaluations], Any]
+
+
+class Algorithm:
+    """A search algorithm on ``problem`` (a serene.Problem, or a task: its problem)."""
+
+    name = ""
+    borrows: Tuple[str, ...] = ()  # algorithms whose flags this one also reads
+
+    def __init__(self, problem: Union[Problem, Any], *, seed: int = _core.default_seed,
+                 budget: int = _core.default_budget, metrics_every: int = _core.default_metrics_every,
+                 **settings: Any):
+        problem = getattr(problem, "problem", problem)
+        if not isinstance(problem, Problem):
+            raise ValueError("problem must be a serene.Problem or a task (got %s)" % type(problem).__name__)
+        if seed < 0:
+            raise ValueError("seed must not be negative")
+        self.problem = problem
+        self._run = _core.Run(self.name, list(self.borrows), problem.genome_size, list(problem.bd_bounds), problem.reward_areas,
+                              seed, budget, metrics_every, settings)
+
+    def ask(self) -> Optional[np.ndarray]:
+        """The next genomes to evaluate, float64[n, genome_size]; the same batch
+        until it is told; None once the run is done. Ctrl-C interrupts the wait."""
+        return self._run.ask()
+
+    def tell(self, evaluations: Evaluations) -> None:
+        """The outcomes of the batch asked, row for row (ValueError for a wrong
+        count, shape, dtype, area or a non-finite value: the batch stays pending)."""
+        self._run.tell(evaluations.bd, evaluations.reward, evaluations.area)
+
+    def run(self, task_or_callable: Evaluator, budget: Optional[int] = None) -> "Algorithm":
+        """Asks, evaluates with the task (or any callable from genomes to
+        Evaluations) and tells until the run is done or, with ``budget``, until
+        this call has spent that many evaluations (the last batch in full)."""
+        evaluate = getattr(task_or_callable, "evaluate", task_or_callable)
+        stop = None if budget is None else self.evaluations + budget
+        while stop is None or self.evaluations < stop:
+            genomes = self.ask()
+            if genomes is None:
+                break
+            self.tell(evaluate(genomes))
+        return self
+
+    @property
+    def done(self) -> bool:
+        """True once the budget is spent and the algorithm has returned its archives."""
+        return self._run.done
+
+    @property
+    def evaluations(self) -> int:
+        """Evaluations told so far."""
+        return self._run.evaluations
+
+    @property
+    def budget(self) -> int:
+        return self._run.budget
+
+    @property
+    def settings(self) -> Dict[str, Any]:
+        """Seed, budget and the algorithm's own settings, as config.json resolves them."""
+        return json.loads(self._run.settings_json)
+
+    @property
+    def archives(self) -> Dict[str, Archive]:
+        """The archives by name: "novelty" (NS, NSGA-II, RND, SERENE), "reward"
+        (SERENE), "elites" (MAP-Elites, CMA-ME); as of the last batch told."""
+        return {archive_key(name): Archive(arrays) for name, arrays in self._run.archives().items()}
+
+    @property
+    def metrics(self) -> Dict[str, Any]:
+        """The run's metrics now (docs/spec.md §5): evaluations, coverage,
+        coverage_exploration, uniformity, max_reward and max_reward_archive (per
+        area), evals_exploration, evals_area (per area), evals_phase (by name)."""
+        return self._run.metrics()
+
+    def metrics_history(self, frames: Optional[bool] = None) -> Any:
+        """The rows of the run's metrics.csv so far (every metrics_every evaluations)."""
+        return parse_table(self._run.metrics_csv(), frames)
+
+    def tables(self, frames: Optional[bool] = None) -> Dict[str, Any]:
+        """The algorithm's own tables, e.g. SERENE's "emitters"."""
+        return {name: parse_table(text, frames) for name, text in self._run.tables_csv().items()}
+
+    @property
+    def summary(self) -> Dict[str, float]:
+        """The algorithm's own figures of the run (summary.json's algorithm_summary)."""
+        return self._run.summary()
+
+    def __repr__(self) -> str:
+        return "%s(evaluations=%d, budget=%d, done=%s)" % (type(self).__name__, self.evaluations, self.budget, self.done)
+
+
+class Serene(Algorithm):
+    """SERENE: novelty search and reward emitters sharing the budget chunk by chunk
+    (own settings: chunk_size, emitter_pop_size, bootstrap_generations,
+    stagnation_window, novelty_exclusion, emitter_sigma_at, bootstrap_rule,
+    improvement_baseline)."""
+    name = "serene"
+
+
+class NoveltySearch(Algorithm):
+    """Novelty Search (the shared settings only)."""
+    name = "ns"
+
+
+class Nsga2(Algorithm):
+    """NSGA-II on (novelty, reward) (the shared settings only)."""
+    name = "nsga2"
+
+
+class MapElites(Algorithm):
+    """MAP-Elites (own settings: me_initial, me_batch)."""
+    name = "me"
+
+
+class CmaMe(Algorithm):
+    """CMA-ME (own settings: cmame_emitters, cmame_population, cmame_sigma0, cmame_ranking;
+    and MAP-Elites' me_initial, the random genomes that seed the grid)."""
+    name = "cmame"
+    borrows = ("me",)
+
+
+class RandomSearch(Algorithm):
+    """Random search (the shared settings only; pop_size: genomes per generation)."""
+    name = "rnd"
+
+
+__all__ = ["Algorithm", "Archive", "Serene", "NoveltySearch", "Nsga2", "MapElites", "CmaMe", "RandomSearch"]

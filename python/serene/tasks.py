@@ -1,0 +1,100 @@
+"""The project's tasks: each evaluates a batch of genomes as its binary's --eval does.
+
+A task's settings are its binary's flags as keywords (``--reward-mode stop`` is
+``reward_mode="stop"``); a setting left out keeps the binary's default. Every task
+also takes ``threads`` (default: all cores; results do not depend on it),
+``episode_steps`` (default: the task's) and ``seed`` (the binary's ``--seed``, for
+tasks with random draws of their own: the ant's reset noise).
+"""
+import json
+import os
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+
+from serene import _core
+from serene._seam import Evaluations, Problem
+
+
+class Task:
+    """A task of the project, by its binary's name (serene_<name>)."""
+
+    name = ""
+
+    def __init__(self, *, threads: Optional[int] = None, episode_steps: Optional[int] = None,
+                 seed: int = _core.default_seed, **settings: Any):
+        if seed < 0:
+            raise ValueError("seed must not be negative")
+        if episode_steps is not None and episode_steps < 1:
+            raise ValueError("episode_steps must be at least 1 (got %d)" % episode_steps)
+        self.threads = threads if threads is not None else min(os.cpu_count() or 1, _core.max_threads)
+        given = {key: value for key, value in settings.items() if value is not None}
+        self._task = _core.Task(self.name, self.threads, episode_steps or 0, seed, given)
+        genome_size, bd_bounds, reward_areas = self._task.problem
+        self.problem = Problem(genome_size, bd_bounds, reward_areas)
+
+    @property
+    def extra_columns(self) -> List[str]:
+        """Names of the task's extra outcome columns (Evaluations.extra)."""
+        return list(self._task.state_columns)
+
+    @property
+    def settings(self) -> Dict[str, Any]:
+        """The task's settings and constants, as config.json's "task_settings"."""
+        return json.loads(self._task.settings_json)
+
+    def evaluate(self, genomes: np.ndarray, threads: Optional[int] = None) -> Evaluations:
+        """Outcomes of genomes float64[n, genome_size] (finite reals), bit-identical to --eval.
+
+        The GIL is released while the batch is simulated. ValueError for a bad
+        shape, dtype or a non-finite gene.
+        """
+        arrays = self._task.evaluate(genomes, self.threads if threads is None else threads)
+        return Evaluations(arrays["bd"], arrays["reward"], arrays["area"], arrays["extra"])
+
+    __call__ = evaluate
+
+    def __repr__(self) -> str:
+        return "%s(%r)" % (type(self).__name__, self.problem)
+
+
+class HardMaze(Task):
+    """The libfastsim-compatible HardMaze; ``map``: a maze bitmap (binary PBM)."""
+
+    name = "hardmaze"
+
+    def __init__(self, *, map: Optional[str] = None, **runtime: Any):
+        super().__init__(map=map, **runtime)
+
+
+class Curling(Task):
+    """Curling; ``backend``: "soa" (fast, default) or "box2d" (the original setup)."""
+
+    name = "curling"
+
+    def __init__(self, *, backend: Optional[str] = None, **runtime: Any):
+        super().__init__(backend=backend, **runtime)
+
+
+class RedundantArm(Task):
+    """The 20-DoF redundant arm; ``reward_mode``: "final" (the paper, default) or "stop"."""
+
+    name = "redarm"
+
+    def __init__(self, *, reward_mode: Optional[str] = None, **runtime: Any):
+        super().__init__(reward_mode=reward_mode, **runtime)
+
+
+class AntMaze(Task):
+    """The ant maze on MuJoCo (built only with MuJoCo); ``model``: its MJCF file,
+    ``reset_noise``: "on" (the original, drawn from ``seed``) or "off"."""
+
+    name = "antmaze"
+
+    def __init__(self, *, model: Optional[str] = None, reset_noise: Optional[str] = None, **runtime: Any):
+        if self.name not in _core.task_names():
+            raise RuntimeError("this build of serene has no ant maze (it needs MuJoCo: libmujoco-dev)")
+        super().__init__(model=model, reset_noise=reset_noise, **runtime)
+
+
+__all__ = ["Task", "HardMaze", "Curling", "RedundantArm", "AntMaze"]

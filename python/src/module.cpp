@@ -1,0 +1,257 @@
+// serene._core: the tasks and algorithms of the project for the Python
+// package serene (python/serene), which gives them their public names
+// (docs/python.md). Settings are read by each binding's own flags
+// (flag_settings.hpp); arrays cross the seam in array_seam.cpp.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+#include <mutex>
+
+#include "algorithms/bindings/algorithm_binding.hpp"
+#include "apps/campaign/task_registry.hpp"
+#include "experiment/run_config.hpp"
+#include "experiment/run_files.hpp"
+#include "python/src/array_seam.hpp"
+#include "python/src/ask_tell_run.hpp"
+#include "python/src/flag_settings.hpp"
+
+namespace serene {
+
+namespace {
+
+// Python keyword settings as flag text: whole numbers as such, reals in hex
+// (exact), names as given.
+std::vector<FlagSetting> flag_settings(const py::dict& settings) {
+  const py::module_ numbers = py::module_::import("numbers"), builtins = py::module_::import("builtins");
+  std::vector<FlagSetting> flags;
+  for (const auto& [key, value] : settings) {
+    const std::string keyword = py::str(key);
+    std::string text;
+    if (py::isinstance<py::bool_>(value) ||
+        !(py::isinstance(value, numbers.attr("Real")) || py::isinstance<py::str>(value)))
+      throw py::value_error("setting '" + keyword + "' must be a number or a name (got " +
+                            py::str(py::type::of(value).attr("__name__")).cast<std::string>() + ")");
+    if (py::isinstance(value, numbers.attr("Integral")))
+      text = py::str(builtins.attr("int")(value));
+    else if (py::isinstance<py::str>(value))
+      text = value.cast<std::string>();
+    else
+      text = py::str(builtins.attr("float")(value).attr("hex")());
+    flags.emplace_back(keyword, text);
+  }
+  return flags;
+}
+
+// Checks for Ctrl-C while ask() or tell() waits: KeyboardInterrupt.
+void check_signals() {
+  const py::gil_scoped_acquire acquire;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
+py::tuple problem_tuple(const ProblemInfo& problem) {
+  return py::make_tuple(problem.genome_size, bd_bounds_of(problem), problem.reward_areas);
+}
+
+// A task's evaluator, one per thread count asked for (the results do not
+// depend on it); evaluations run one at a time, without the GIL.
+class PythonTask {
+ public:
+  // episode_steps 0: the task's default.
+  PythonTask(const std::string& name, int threads, int episode_steps, std::uint64_t seed, const py::dict& settings)
+      : binding_(make_task_binding(name)) {
+    CLI::App app;
+    binding_.add_options(app, own_);
+    const std::vector<std::string> accepted =
+        flags_registered_by([&](CLI::App& scratch) { binding_.add_options(scratch, own_); });
+    parse_flag_settings(app, accepted, flag_settings(settings), name);
+    runtime_ = TaskRuntime{threads, episode_steps > 0 ? episode_steps : binding_.default_episode_steps, seed};
+    default_ = &evaluator(threads);
+  }
+
+  py::tuple problem() const { return problem_tuple(default_->problem()); }
+  std::vector<std::string> state_columns() const { return default_->final_state_columns(); }
+  std::string settings_json() const { return binding_.describe(own_).dump(); }
+
+  py::dict evaluate(const py::handle& genomes, int threads) {
+    const GenomeMatrix matrix = genomes_from_array(genomes, default_->problem().genome_size);
+    Evaluations outcomes;
+    outcomes.resize(0, default_->final_state_columns().size());
+    {
+      const py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (matrix.rows() > 0) evaluator(threads).evaluate(matrix, outcomes);
+    }
+    return evaluations_to_arrays(outcomes, default_->final_state_columns());
+  }
+
+ private:
+  TaskBinding binding_;
+  PluginSettings own_;
+  TaskRuntime runtime_;
+  std::mutex mutex_;
+  std::map<int, std::unique_ptr<BatchEvaluator>> evaluators_;
+  BatchEvaluator* default_ = nullptr;
+
+  BatchEvaluator& evaluator(int threads) {
+    if (threads < 1 || threads > kMaxThreads)
+      throw std::invalid_argument("threads must be in 1.." + std::to_string(kMaxThreads) + " (got " +
+                                  std::to_string(threads) + ")");
+    std::unique_ptr<BatchEvaluator>& slot = evaluators_[threads];
+    if (!slot) {
+      TaskRuntime runtime = runtime_;
+      runtime.threads = threads;
+      try {
+        slot = binding_.make_evaluator(runtime, own_);
+      } catch (const std::runtime_error& error) {  // a map or model that cannot be read: a bad setting
+        evaluators_.erase(threads);
+        throw std::invalid_argument(binding_.name + ": " + error.what());
+      }
+    }
+    return *slot;
+  }
+};
+
+// The keywords an algorithm takes: the shared settings' flags, its binding's
+// and those of the bindings it borrows settings from (CMA-ME: ME's --me-initial).
+std::vector<std::string> accepted_flags(const AlgorithmBinding& binding, const std::vector<std::string>& borrows) {
+  return flags_registered_by([&](CLI::App& app) {
+    AlgorithmSettings shared;
+    PluginSettings own;
+    add_search_options(app, shared);
+    binding.add_options(app, own);
+    for (const std::string& lender : borrows) find_algorithm(lender).add_options(app, own);
+  });
+}
+
+// An algorithm's ask/tell run, with its settings read as the binaries' flags.
+class PythonRun {
+ public:
+  PythonRun(const std::string& algorithm, const std::vector<std::string>& borrows, long genome_size,
+            const BdBounds& bd_bounds, int reward_areas, std::uint64_t seed, long budget, long metrics_every,
+            const py::dict& settings) {
+    const AlgorithmBinding& binding = find_algorithm(algorithm);
+    const ProblemInfo problem = problem_from_python(genome_size, bd_bounds, reward_areas);
+    AlgorithmSettings shared = settings_with_seed(seed);
+    PluginSettings own;
+    CLI::App app;  // as the binaries': every algorithm's flags over one PluginSettings
+    add_search_options(app, shared);
+    for (const AlgorithmBinding& each : algorithm_bindings()) each.add_options(app, own);
+    parse_flag_settings(app, accepted_flags(binding, borrows), flag_settings(settings), algorithm);
+    check_search_settings(shared);
+    binding.check(own);
+    if (metrics_every < 1) throw py::value_error("metrics_every must be at least 1");
+    nlohmann::json described = {{"seed", seed}, {"budget", budget}};
+    binding.describe(own, problem, described);
+    settings_json_ = described.dump();
+    run_ = std::make_unique<AskTellRun>(binding.make(shared, own, problem.genome_size), problem, budget, metrics_every);
+  }
+
+  py::object ask() {
+    const GenomeMatrix* batch = nullptr;
+    {
+      const py::gil_scoped_release release;
+      batch = run_->ask(check_signals);
+    }
+    return batch ? py::object(genomes_to_array(*batch)) : py::object(py::none());
+  }
+
+  void tell(const py::handle& bd, const py::handle& reward, const py::handle& area) {
+    Evaluations outcomes = evaluations_from_arrays(bd, reward, area, run_->problem());
+    const py::gil_scoped_release release;
+    run_->tell(std::move(outcomes), check_signals);
+  }
+
+  bool done() const { return run_->done(); }
+  long evaluations() const { return run_->evaluations(); }
+  long budget() const { return run_->budget(); }
+  py::tuple problem() const { return problem_tuple(run_->problem()); }
+  const std::string& settings_json() const { return settings_json_; }
+
+  py::dict archives() const {
+    py::dict archives;
+    for (const NamedArchive& archive : run_->algorithm().archives())
+      archives[py::str(archive.name)] = policies_to_arrays(*archive.policies);
+    return archives;
+  }
+
+  // The metrics as of now, and the rows so far as metrics.csv has them.
+  py::dict metrics() const {
+    const MetricsLog& log = run_->metrics();
+    const MetricsRow row = log.row();
+    py::dict phases;
+    for (std::size_t p = 0; p < log.phase_names().size(); ++p)
+      phases[py::str(log.phase_names()[p])] = row.evals_phase[p];
+    py::dict metrics;
+    metrics["evaluations"] = row.evaluations;
+    metrics["coverage"] = row.coverage;
+    metrics["coverage_exploration"] = row.coverage_exploration;
+    metrics["uniformity"] = row.uniformity;
+    metrics["max_reward"] = row.max_reward;
+    metrics["max_reward_archive"] = row.max_reward_archive;
+    metrics["evals_exploration"] = row.evals_exploration;
+    metrics["evals_area"] = row.evals_area;
+    metrics["evals_phase"] = phases;
+    return metrics;
+  }
+  std::string metrics_csv_text() const {
+    const MetricsLog& log = run_->metrics();
+    return metrics_csv(log.rows(), run_->problem().reward_areas, log.phase_names());
+  }
+  // The algorithm's own tables (SERENE's emitters) as their CSV files have them.
+  py::dict tables_csv_text() const {
+    py::dict tables;
+    for (const NamedTable& table : run_->algorithm().tables()) tables[py::str(table.name)] = table_csv(table);
+    return tables;
+  }
+  py::dict summary() const {
+    py::dict values;
+    for (const NamedValue& value : run_->algorithm().summary()) values[py::str(value.name)] = value.value;
+    return values;
+  }
+
+ private:
+  std::unique_ptr<AskTellRun> run_;
+  std::string settings_json_;
+};
+
+}  // namespace
+
+}  // namespace serene
+
+PYBIND11_MODULE(_core, module) {
+  using namespace serene;
+  module.doc() = "The compiled core of the serene package; use serene.tasks and serene.algorithms.";
+  module.def("task_names", &built_task_names, "Tasks built into this module (the ant maze needs MuJoCo).");
+  module.def("algorithm_names", &algorithm_names, "Algorithms by their --algo names.");
+  module.attr("default_budget") = RunConfig().budget;
+  module.attr("default_metrics_every") = RunConfig().metrics_every;
+  module.attr("default_seed") = RunConfig().search.seed;
+  module.attr("max_threads") = kMaxThreads;
+
+  py::class_<PythonTask>(module, "Task")
+      .def(py::init<const std::string&, int, int, std::uint64_t, const py::dict&>(), py::arg("name"),
+           py::arg("threads"), py::arg("episode_steps"), py::arg("seed"), py::arg("settings"))
+      .def_property_readonly("problem", &PythonTask::problem)
+      .def_property_readonly("state_columns", &PythonTask::state_columns)
+      .def_property_readonly("settings_json", &PythonTask::settings_json)
+      .def("evaluate", &PythonTask::evaluate, py::arg("genomes"), py::arg("threads"));
+
+  py::class_<PythonRun>(module, "Run")
+      .def(py::init<const std::string&, const std::vector<std::string>&, long, const BdBounds&, int, std::uint64_t,
+                    long, long, const py::dict&>(),
+           py::arg("algorithm"), py::arg("borrows"), py::arg("genome_size"), py::arg("bd_bounds"),
+           py::arg("reward_areas"), py::arg("seed"), py::arg("budget"), py::arg("metrics_every"), py::arg("settings"))
+      .def("ask", &PythonRun::ask)
+      .def("tell", &PythonRun::tell, py::arg("bd"), py::arg("reward"), py::arg("area"))
+      .def_property_readonly("done", &PythonRun::done)
+      .def_property_readonly("evaluations", &PythonRun::evaluations)
+      .def_property_readonly("budget", &PythonRun::budget)
+      .def_property_readonly("problem", &PythonRun::problem)
+      .def_property_readonly("settings_json", &PythonRun::settings_json)
+      .def("archives", &PythonRun::archives)
+      .def("metrics", &PythonRun::metrics)
+      .def("metrics_csv", &PythonRun::metrics_csv_text)
+      .def("tables_csv", &PythonRun::tables_csv_text)
+      .def("summary", &PythonRun::summary);
+}

@@ -1,0 +1,235 @@
+"""serene.algorithms: ask/tell runs that are the CLI's runs, checked tells, clean ends."""
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+from conftest import flags_of, run_binary
+
+import serene
+from serene import algorithms
+
+# Small runs of every algorithm: (task, algorithm, settings).
+SMALL_RUNS = [
+    ("redarm", algorithms.NoveltySearch, {"pop_size": 20, "sigma": 0.3}),
+    ("redarm", algorithms.RandomSearch, {"pop_size": 30}),
+    ("redarm", algorithms.Nsga2, {"pop_size": 20, "novelty_k": 5}),
+    ("redarm", algorithms.MapElites, {"me_initial": 100, "me_batch": 40}),
+    ("redarm", algorithms.CmaMe, {"cmame_emitters": 2, "cmame_population": 12, "cmame_sigma0": 0.25}),
+    ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "emitter_pop_size": 5}),
+    ("hardmaze", algorithms.Serene, {"chunk_size": 300, "bootstrap_rule": "released"}),
+    ("curling", algorithms.MapElites, {"me_initial": 50}),
+]
+TASK_CLASSES = {"redarm": serene.tasks.RedundantArm, "hardmaze": serene.tasks.HardMaze, "curling": serene.tasks.Curling}
+
+
+@pytest.mark.parametrize("task_name, algorithm_class, settings", SMALL_RUNS)
+def test_ask_tell_run_has_the_clis_archives_bit_for_bit(tmp_path, task_name, algorithm_class, settings):
+    budget, seed = 1200, 11
+    run_binary(task_name, "--algo", algorithm_class.name, "--budget", budget, "--seed", seed, "--threads", 2,
+               "--metrics-every", 100, "--out", tmp_path / "cli", "--quiet", *flags_of(settings))
+    cli = serene.results.load_run(str(tmp_path / "cli"), frames=False)
+
+    task = TASK_CLASSES[task_name](threads=1)
+    search = algorithm_class(task.problem, seed=seed, budget=budget, metrics_every=100, **settings)
+    while not search.done:
+        genomes = search.ask()
+        if genomes is None:
+            break
+        search.tell(task.evaluate(genomes))
+    assert search.done and search.ask() is None and search.evaluations == budget
+
+    assert sorted(search.archives) == sorted(cli.archives)
+    for name, archive in search.archives.items():
+        stored = cli.archives[name]
+        assert len(archive) == len(stored["reward"]) > 0, name
+        genes = np.column_stack([stored["g%d" % g] for g in range(task.problem.genome_size)])
+        assert np.array_equal(archive.genomes, genes), name
+        assert np.array_equal(archive.bd, np.column_stack([stored["bd_x"], stored["bd_y"]])), name
+        for column in ("reward", "area", "evaluation"):
+            assert np.array_equal(getattr(archive, column), stored[column]), (name, column)
+    history = search.metrics_history(frames=False)
+    assert sorted(history) == sorted(cli.metrics)
+    for column, values in cli.metrics.items():
+        assert np.array_equal(history[column], values), column
+    assert search.metrics["coverage"] == cli.summary["coverage"]
+    assert search.metrics["max_reward"] == cli.summary["max_reward_per_area"]
+    for name, table in search.tables(frames=False).items():
+        for column, values in cli.tables[name].items():
+            assert np.array_equal(table[column], values), (name, column)
+
+
+def point_robot(genomes):
+    """A task in a few lines of NumPy: the genome's first two genes are where a point robot ends."""
+    bd = np.clip(genomes[:, :2], -1.0, 1.0)
+    goals, radius = np.array([[0.8, 0.8], [-0.8, 0.6]]), 0.15
+    distance = np.linalg.norm(bd[:, None, :] - goals[None, :, :], axis=2)
+    nearest = distance.argmin(axis=1)
+    inside = distance[np.arange(len(bd)), nearest] < radius
+    reward = np.where(inside, 1.0 - distance[np.arange(len(bd)), nearest] / radius, 0.0)
+    return serene.Evaluations(bd=bd, reward=reward, area=np.where(inside, nearest, -1))
+
+
+POINT = serene.Problem(genome_size=4, bd_bounds=[(-1.0, 1.0), (-1.0, 1.0)], reward_areas=2)
+
+
+def test_a_python_task_runs_and_one_seed_fixes_the_run():
+    runs = [algorithms.Serene(POINT, seed=seed, budget=3000, chunk_size=300).run(point_robot) for seed in (4, 4, 5)]
+    assert all(run.done for run in runs)
+    same, other = runs[0].archives["novelty"], runs[2].archives["novelty"]
+    assert np.array_equal(same.genomes, runs[1].archives["novelty"].genomes)
+    assert not np.array_equal(same.genomes[: len(other)], other.genomes[: len(same)])
+    assert runs[0].metrics["evaluations"] == 3000 and runs[0].metrics["coverage"] > 0
+    assert max(runs[0].metrics["max_reward"]) > 0, "SERENE found neither goal"
+    assert len(runs[0].archives["reward"]) > 0
+
+
+def test_run_with_a_budget_stops_early_and_continues_to_the_same_end():
+    whole = algorithms.NoveltySearch(POINT, seed=2, budget=1000).run(point_robot)
+    parts = algorithms.NoveltySearch(POINT, seed=2, budget=1000)
+    parts.run(point_robot, budget=300)
+    assert 300 <= parts.evaluations < 1000 and not parts.done
+    parts.run(point_robot)
+    assert parts.done and np.array_equal(parts.archives["novelty"].bd, whole.archives["novelty"].bd)
+
+
+def test_settings_are_checked_by_the_algorithms_flags():
+    with pytest.raises(ValueError, match="unknown setting 'chunk' for serene .*chunk_size"):
+        algorithms.Serene(POINT, chunk=10)
+    with pytest.raises(ValueError, match="unknown setting 'chunk_size' for ns"):
+        algorithms.NoveltySearch(POINT, chunk_size=10)
+    with pytest.raises(ValueError, match="--pop-size"):
+        algorithms.NoveltySearch(POINT, pop_size=0)
+    with pytest.raises(ValueError, match="--chunk-size must be at least 3|--chunk-size"):
+        algorithms.Serene(POINT, chunk_size=2)
+    with pytest.raises(ValueError, match="--cmame-ranking"):
+        algorithms.CmaMe(POINT, cmame_ranking="best")
+    with pytest.raises(ValueError, match="must be a number or a name"):
+        algorithms.MapElites(POINT, me_batch=[1])
+    with pytest.raises(ValueError, match="budget must be positive"):
+        algorithms.RandomSearch(POINT, budget=0)
+    assert algorithms.Serene(POINT, chunk_size=600, sigma=0.25).settings["serene"]["chunk"] == 600
+
+
+def test_bd_dimensions_other_than_two_are_not_supported_yet():
+    for bounds in ([(0.0, 1.0)], [(0.0, 1.0)] * 3):
+        with pytest.raises(ValueError, match="BDs of %d dimensions are not supported yet" % len(bounds)):
+            algorithms.NoveltySearch(serene.Problem(genome_size=3, bd_bounds=bounds))
+    search = algorithms.NoveltySearch(POINT, budget=200)
+    genomes = search.ask()
+    with pytest.raises(ValueError, match="BDs of 3 dimensions"):
+        search.tell(serene.Evaluations(np.zeros((len(genomes), 3)), np.zeros(len(genomes)), np.full(len(genomes), -1)))
+
+
+def test_bad_tells_are_value_errors_and_leave_the_batch_pending():
+    search = algorithms.NoveltySearch(POINT, seed=1, budget=400)
+    with pytest.raises(ValueError, match="no batch is pending"):
+        search.tell(point_robot(np.zeros((3, 4))))
+    genomes = search.ask()
+    good = point_robot(genomes)
+    n = len(genomes)
+    bad_tells = [
+        (serene.Evaluations(good.bd[:-1], good.reward[:-1], good.area[:-1]), "evaluations for a batch of %d" % n),
+        (serene.Evaluations(good.bd, good.reward[:-1], good.area), "one row per genome"),
+        (serene.Evaluations(good.bd[:, 0], good.reward, good.area), "bd must be a 2-D array"),
+        (serene.Evaluations(good.bd, good.reward, good.area.astype(float)), "area must hold whole numbers"),
+        (serene.Evaluations(good.bd, np.where(np.arange(n) == 2, np.nan, good.reward), good.area), "reward must be finite \\(row 2"),
+        (serene.Evaluations(np.where(np.arange(n)[:, None] == 1, np.inf, good.bd), good.reward, good.area), "bd must be finite \\(row 1"),
+        (serene.Evaluations(good.bd, good.reward, np.full(n, 2)), "area must be -1 \\(none\\) or an area in 0..1"),
+    ]
+    for evaluations, reason in bad_tells:
+        with pytest.raises(ValueError, match=reason):
+            search.tell(evaluations)
+        assert np.array_equal(search.ask(), genomes), "the batch is still the one pending"
+    search.tell(good)
+    reference = algorithms.NoveltySearch(POINT, seed=1, budget=400).run(point_robot)
+    search.run(point_robot)
+    assert np.array_equal(search.archives["novelty"].genomes, reference.archives["novelty"].genomes)
+    with pytest.raises(ValueError, match="the run is done"):
+        search.tell(good)
+
+
+def test_archives_and_metrics_between_batches():
+    search = algorithms.MapElites(POINT, seed=3, budget=500, me_initial=100, me_batch=50)
+    assert search.metrics["evaluations"] == 0 and len(search.archives["elites"]) == 0
+    search.tell(point_robot(search.ask()))
+    assert search.metrics["evaluations"] == search.evaluations == 100
+    assert search.metrics["evals_exploration"] + sum(search.metrics["evals_area"]) == 100
+
+
+def run_python(code):
+    """Runs code in a fresh interpreter (a deadlock or std::terminate must not take the tests down)."""
+    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=120)
+
+
+def test_destroying_a_run_at_any_point_ends_its_thread_cleanly():
+    result = run_python("""
+        import gc, numpy as np, serene
+        from serene import algorithms
+        problem = serene.Problem(genome_size=3, bd_bounds=[(0, 1), (0, 1)], reward_areas=1)
+        def evaluate(g):
+            return serene.Evaluations(np.abs(np.tanh(g[:, :2])), np.zeros(len(g)), np.full(len(g), -1))
+        for cls in (algorithms.Serene, algorithms.NoveltySearch, algorithms.CmaMe, algorithms.MapElites):
+            never_asked = cls(problem, budget=1000)
+            del never_asked
+            waiting = cls(problem, budget=1000)
+            waiting.tell(evaluate(waiting.ask()))
+            waiting.ask()          # the algorithm waits for this batch
+            del waiting
+            finished = cls(problem, budget=300).run(evaluate)
+            del finished
+            gc.collect()
+        print("clean")
+    """)
+    assert result.returncode == 0 and result.stdout.strip() == "clean", result.stderr
+
+
+def test_an_exception_in_the_evaluating_callable_leaves_the_run_usable():
+    calls = []
+
+    def failing_once(genomes):
+        calls.append(len(genomes))
+        if len(calls) == 2:
+            raise KeyError("simulator crashed")
+        return point_robot(genomes)
+
+    search = algorithms.NoveltySearch(POINT, seed=6, budget=600)
+    with pytest.raises(KeyError):
+        search.run(failing_once)
+    search.run(failing_once)
+    reference = algorithms.NoveltySearch(POINT, seed=6, budget=600).run(point_robot)
+    assert np.array_equal(search.archives["novelty"].genomes, reference.archives["novelty"].genomes)
+
+
+def test_ctrl_c_interrupts_and_the_run_goes_on_unchanged():
+    result = run_python("""
+        import os, signal, threading, numpy as np, serene
+        from serene import algorithms
+        problem = serene.Problem(genome_size=4, bd_bounds=[(-1, 1), (-1, 1)], reward_areas=0)
+        def evaluate(g):
+            return serene.Evaluations(np.tanh(g[:, :2]), np.zeros(len(g)), np.full(len(g), -1))
+        reference = algorithms.NoveltySearch(problem, seed=9, budget=4000, pop_size=200).run(evaluate)
+        search = algorithms.NoveltySearch(problem, seed=9, budget=4000, pop_size=200)
+        def press_ctrl_c():
+            for _ in range(20):
+                threading.Event().wait(0.003)
+                os.kill(os.getpid(), signal.SIGINT)
+        presser = threading.Thread(target=press_ctrl_c)
+        interrupts = 0
+        presser.start()
+        while True:
+            try:
+                search.run(evaluate)
+                if not presser.is_alive():
+                    break
+            except KeyboardInterrupt:
+                interrupts += 1
+        presser.join()
+        search.run(evaluate)
+        same = np.array_equal(search.archives["novelty"].genomes, reference.archives["novelty"].genomes)
+        print(interrupts, same)
+    """)
+    assert result.returncode == 0, result.stderr
+    interrupts, same = result.stdout.split()
+    assert int(interrupts) > 0 and same == "True"
