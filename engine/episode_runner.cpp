@@ -19,7 +19,7 @@ void check_finite(const std::string& task, const char* what, std::size_t row, co
                   std::size_t count) {
   for (std::size_t k = 0; k < count; ++k)
     if (!std::isfinite(values[k]))
-      throw std::runtime_error(task + ": non-finite " + what + " for genome " + std::to_string(row));
+      throw NonFiniteValue(task, what, row);
 }
 
 }  // namespace serene

@@ -44,8 +44,8 @@ struct EpisodeSettings {
 // Each throws std::invalid_argument, with the message the evaluators share.
 void check_episode_steps(int episode_steps);
 void check_genome_size(const std::string& task, const GenomeMatrix& genomes, std::size_t genome_size);
-// Throws std::runtime_error "<task>: non-finite <what> for genome <row>"
-// unless every value is finite.
+// Throws NonFiniteValue "<task>: non-finite <what> for genome <row>" unless
+// every value is finite.
 void check_finite(const std::string& task, const char* what, std::size_t row, const double* values,
                   std::size_t count);
 

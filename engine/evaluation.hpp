@@ -4,7 +4,9 @@
 // evaluates a whole batch; the task decides how to split it across threads.
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/genome_matrix.hpp"
@@ -49,6 +51,25 @@ struct Evaluations {
   double* state(std::size_t i) { return &final_state[i * state_columns]; }
 };
 
+// A simulation that produced a non-finite value: "<task>: non-finite <what>
+// for genome <row>", the row in the evaluated batch. A caller evaluating a
+// longer list batch by batch names the genome in the list with renumbered().
+class NonFiniteValue : public std::runtime_error {
+ public:
+  NonFiniteValue(std::string task, std::string what, std::size_t row)
+      : std::runtime_error(task + ": non-finite " + what + " for genome " + std::to_string(row)),
+        task_(std::move(task)),
+        what_(std::move(what)),
+        row_(row) {}
+  // The same error for a batch that starts at row `first` of the list.
+  NonFiniteValue renumbered(std::size_t first) const { return NonFiniteValue(task_, what_, first + row_); }
+
+ private:
+  std::string task_;
+  std::string what_;
+  std::size_t row_;
+};
+
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;
@@ -56,7 +77,7 @@ class BatchEvaluator {
   // Names of the final_state columns this evaluator fills.
   virtual std::vector<std::string> final_state_columns() const { return {}; }
   // Evaluates every row of genomes into out (resized to genomes.rows()).
-  // Throws std::runtime_error if a simulation produces a non-finite value.
+  // Throws NonFiniteValue if a simulation produces a non-finite value.
   virtual void evaluate(const GenomeMatrix& genomes, Evaluations& out) = 0;
 };
 

@@ -10,6 +10,7 @@ add_library(serene_experiment STATIC
   metrics_log.cpp
   output_dir.cpp
   progress.cpp
+  replay.cpp
   run_config.cpp
   run_files.cpp
   run_metrics.cpp

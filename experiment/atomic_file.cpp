@@ -16,22 +16,40 @@ constexpr const char* kTemporaryMark = ".tmp-";  // followed by the writer's pid
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + kTemporaryMark + std::to_string(getpid());
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
-  const bool flushed = std::fflush(file) == 0 && fsync(fileno(file)) == 0;
-  const int saved_errno = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !flushed || !closed) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(saved_errno));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int rename_errno = errno;
-    std::remove(temporary.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(rename_errno));
-  }
+  AtomicFileWriter file(path);
+  file.write(content);
+  file.commit();
+}
+
+AtomicFileWriter::AtomicFileWriter(std::string path)
+    : path_(std::move(path)), temporary_(path_ + kTemporaryMark + std::to_string(getpid())) {
+  file_ = std::fopen(temporary_.c_str(), "wb");
+  if (!file_) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (!file_) return;  // committed, or already cleaned up by fail()
+  std::fclose(file_);
+  std::remove(temporary_.c_str());
+}
+
+void AtomicFileWriter::write(std::string_view text) {
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail(errno);
+}
+
+void AtomicFileWriter::commit() {
+  if (std::fflush(file_) != 0 || fsync(fileno(file_)) != 0) fail(errno);
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!closed || std::rename(temporary_.c_str(), path_.c_str()) != 0) fail(errno);
+}
+
+// Gives up: the temporary goes, `path` stays as it was.
+void AtomicFileWriter::fail(int error) {
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+  std::remove(temporary_.c_str());
+  throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(error));
 }
 
 void remove_abandoned_temporaries(const std::string& dir) {

@@ -1,22 +1,47 @@
 #pragma once
 // Reading the CSV files researchers hand to the binaries (genomes to replay)
 // and writing numbers so that they read back exactly.
+#include <fstream>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace serene {
+
+// A CSV file that cannot be read, or that holds a bad row: bad input.
+struct BadInputFile : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct CsvRow {
   int line;  // 1-based line number in the file, for error messages
   std::vector<std::string> fields;
 };
 
-// Rows of a comma-separated file; blank lines are skipped, fields trimmed.
-// Throws std::runtime_error if the file cannot be read.
+// A comma-separated file, one row at a time: blank lines are skipped and
+// fields trimmed of spaces, tabs and carriage returns. The fields view the
+// reader's line buffer, valid until the next call.
+class CsvReader {
+ public:
+  // Throws BadInputFile if the file cannot be opened.
+  explicit CsvReader(const std::string& path);
+  // The next non-blank row; false at the end. Throws BadInputFile on a read error.
+  bool next(int& line_number, std::vector<std::string_view>& fields);
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  std::string line_;
+  int line_number_ = 0;
+};
+
+// Every row of a comma-separated file, as CsvReader reads them.
 std::vector<CsvRow> read_csv(const std::string& path);
 
-// Parses a whole field as a double; false if it is not entirely a number.
-bool parse_number(const std::string& field, double& value);
+// Parses a whole field as a double, exactly as std::strtod does (C locale);
+// false if it is not entirely a number or overflows to infinity.
+bool parse_number(std::string_view field, double& value);
 
 // 17 significant digits: reads back as exactly the same double.
 std::string format_exact(double value);

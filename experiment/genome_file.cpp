@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
-#include "experiment/csv.hpp"
+#include <limits>
 
 namespace serene {
 
@@ -12,44 +10,57 @@ namespace {
 
 // A header names columns: no cell of it is a number (g0,g1,... or any other
 // names). A row with a number in it is a genome, typos and all.
-bool is_header(const CsvRow& row) {
+bool is_header(const std::vector<std::string_view>& fields) {
   double value = 0.0;
-  return std::none_of(row.fields.begin(), row.fields.end(),
-                      [&](const std::string& cell) { return parse_number(cell, value); });
+  return std::none_of(fields.begin(), fields.end(), [&](std::string_view cell) { return parse_number(cell, value); });
 }
 
 // Spreadsheet programs start a UTF-8 CSV with a byte order mark.
-void drop_byte_order_mark(std::vector<CsvRow>& rows) {
-  static const std::string kMark = "\xEF\xBB\xBF";
-  if (!rows.empty() && !rows[0].fields.empty() && rows[0].fields[0].rfind(kMark, 0) == 0)
-    rows[0].fields[0].erase(0, kMark.size());
+void drop_byte_order_mark(std::vector<std::string_view>& fields) {
+  constexpr std::string_view kMark = "\xEF\xBB\xBF";
+  if (!fields.empty() && fields[0].substr(0, kMark.size()) == kMark) fields[0].remove_prefix(kMark.size());
 }
 
 }  // namespace
 
-GenomeMatrix read_genome_file(const std::string& path, std::size_t genome_size) {
-  std::vector<CsvRow> rows = read_csv(path);
-  drop_byte_order_mark(rows);
-  GenomeMatrix genomes(0, genome_size);
-  std::vector<double> genes(genome_size);
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const CsvRow& row = rows[r];
-    const std::string where = path + ":" + std::to_string(row.line) + ": ";
-    if (r == 0 && is_header(row)) continue;
-    if (row.fields.size() != genome_size)
-      throw std::runtime_error(where + "expected " + std::to_string(genome_size) + " genes, found " +
-                               std::to_string(row.fields.size()));
-    for (std::size_t g = 0; g < genome_size; ++g) {
-      if (!parse_number(row.fields[g], genes[g]))
-        throw std::runtime_error(where + "gene " + std::to_string(g) + " is not a number: '" +
-                                 row.fields[g] + "'");
-      if (!std::isfinite(genes[g]))
-        throw std::runtime_error(where + "gene " + std::to_string(g) + " is not finite: '" +
-                                 row.fields[g] + "'");
+GenomeFileReader::GenomeFileReader(const std::string& path, std::size_t genome_size)
+    : path_(path), genome_size_(genome_size), csv_(path) {}
+
+bool GenomeFileReader::read_block(std::size_t max_rows, GenomeMatrix& block) {
+  block.resize(0, genome_size_);  // keeps its capacity: a block's memory is reused
+  std::size_t rows = 0;
+  int line = 0;
+  while (rows < max_rows && csv_.next(line, fields_)) {
+    const bool first_row = first_row_;
+    first_row_ = false;
+    if (first_row) {
+      drop_byte_order_mark(fields_);
+      if (is_header(fields_)) continue;
     }
-    genomes.append_row(genes.data());
+    const auto bad_row = [&](const std::string& what) {
+      return BadInputFile(path_ + ":" + std::to_string(line) + ": " + what);
+    };
+    if (fields_.size() != genome_size_)
+      throw bad_row("expected " + std::to_string(genome_size_) + " genes, found " + std::to_string(fields_.size()));
+    block.resize(rows + 1, genome_size_);
+    double* genes = block.row(rows);
+    for (std::size_t g = 0; g < genome_size_; ++g) {
+      if (!parse_number(fields_[g], genes[g]))
+        throw bad_row("gene " + std::to_string(g) + " is not a number: '" + std::string(fields_[g]) + "'");
+      if (!std::isfinite(genes[g]))
+        throw bad_row("gene " + std::to_string(g) + " is not finite: '" + std::string(fields_[g]) + "'");
+    }
+    ++rows;
   }
-  if (genomes.rows() == 0) throw std::runtime_error(path + ": no genomes");
+  genomes_ += rows;
+  if (genomes_ == 0) throw BadInputFile(path_ + ": no genomes");
+  return rows > 0;
+}
+
+GenomeMatrix read_genome_file(const std::string& path, std::size_t genome_size) {
+  GenomeFileReader reader(path, genome_size);
+  GenomeMatrix genomes;
+  reader.read_block(std::numeric_limits<std::size_t>::max(), genomes);
   return genomes;
 }
 

@@ -20,16 +20,25 @@ RunConfig default_run_config(const TaskBinding& task, const RankWorld& world) {
   return config;
 }
 
+namespace {
+// The option group of the flags only a search reads.
+const char* const kSearchFlags = "Search (not with --eval)";
+}  // namespace
+
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) {
-  app.add_option("--algo", config.algorithm, "Search algorithm: " + [] {
+  // Every flag a replay has no use for goes in this group (a replay refuses
+  // them all); those both modes read stay on `app`.
+  CLI::App& search = *app.add_option_group(kSearchFlags);
+  search.add_option("--algo", config.algorithm, "Search algorithm: " + [] {
     std::string names;
     for (const std::string& n : algorithm_names()) names += (names.empty() ? "" : "|") + n;
     return names;
   }())->capture_default_str();
-  app.add_option("--budget", config.budget, "Evaluations to spend (the paper: 500000)")
+  search.add_option("--budget", config.budget, "Evaluations to spend (the paper: 500000)")
       ->transform(whole_number_in(1L))
       ->capture_default_str();
-  app.add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")
+  (task.evaluator_uses_seed ? app : search)
+      .add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")
       ->transform(whole_number_in<std::uint64_t>(0))
       ->capture_default_str();
   app.add_option("--threads", config.threads,
@@ -45,33 +54,41 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   app.add_option("--episode-steps", config.episode_steps, "Steps of an episode")
       ->transform(whole_number_in(1))
       ->capture_default_str();
-  app.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
+  search.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
       ->transform(whole_number_in(1L))
       ->capture_default_str();
-  app.add_option("--checkpoint-every", config.checkpoint_every,
-                 "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
+  search.add_option("--checkpoint-every", config.checkpoint_every,
+                    "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
       ->transform(whole_number_in(1L));
   app.add_option("--resume", config.resume,
                  "Continue the run in this folder from its checkpoint, with its own settings "
                  "(--threads may change; other flags given must agree)");
-  AlgorithmSettings& search = config.search;
-  app.add_option("--pop-size", search.population, "Population size M (RND: genomes per generation)")
+  AlgorithmSettings& settings = config.search;
+  search.add_option("--pop-size", settings.population, "Population size M (RND: genomes per generation)")
       ->transform(whole_number_in(1))
       ->capture_default_str();
-  app.add_option("--offspring-per-parent", search.offspring_per_parent, "Offspring per parent m")
+  search.add_option("--offspring-per-parent", settings.offspring_per_parent, "Offspring per parent m")
       ->transform(whole_number_in(1))
       ->capture_default_str();
-  app.add_option("--sigma", search.sigma, "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
+  search.add_option("--sigma", settings.sigma,
+                    "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
       ->capture_default_str();
-  app.add_option("--archive-additions", search.archive_additions,
-                 "Policies added to the novelty archive per generation N_Q")
+  search.add_option("--archive-additions", settings.archive_additions,
+                    "Policies added to the novelty archive per generation N_Q")
       ->transform(whole_number_in(0))
       ->capture_default_str();
-  app.add_option("--novelty-k", search.novelty_k, "Nearest neighbours k of the novelty")
+  search.add_option("--novelty-k", settings.novelty_k, "Nearest neighbours k of the novelty")
       ->transform(whole_number_in(1))
       ->capture_default_str();
-  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(app, config.own);
+  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(search, config.own);
   if (task.add_options) task.add_options(app, config.own);
+}
+
+std::vector<std::string> given_search_flags(const CLI::App& app) {
+  std::vector<std::string> given;
+  for (const CLI::Option* option : app.get_option_group(kSearchFlags)->get_options())
+    if (option->count() > 0) given.push_back(option->get_name());
+  return given;
 }
 
 void check_run_config(const RunConfig& config) {

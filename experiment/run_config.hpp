@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "algorithms/algorithm.hpp"
 #include "engine/plugin_settings.hpp"
@@ -40,6 +41,12 @@ RunConfig default_run_config(const TaskBinding& task, const RankWorld& world);
 // The command line: every flag, the task's and every algorithm's included,
 // bound to `config`, which must outlive `app`.
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task);
+
+// The flags given on `app`'s command line that only a search reads (the
+// algorithm, budget, seed, metrics, checkpoints and every algorithm's own
+// settings; --seed too unless the task's evaluator draws from it): a replay
+// (--eval) refuses them, having no use for them.
+std::vector<std::string> given_search_flags(const CLI::App& app);
 
 // Throws std::invalid_argument naming the flag of the first bad setting.
 void check_run_config(const RunConfig& config);

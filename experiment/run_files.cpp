@@ -62,11 +62,14 @@ std::string policies_csv(const PolicySet& policies) {
   return out.str();
 }
 
-std::string replay_csv(const Evaluations& results, const std::vector<std::string>& state_columns) {
+std::string replay_csv_header(const std::vector<std::string>& state_columns) {
+  std::string header = "bd_x,bd_y,reward,area";
+  for (const std::string& column : state_columns) header += ',' + column;
+  return header + '\n';
+}
+
+std::string replay_csv_rows(const Evaluations& results) {
   std::ostringstream out;
-  out << "bd_x,bd_y,reward,area";
-  for (const std::string& column : state_columns) out << ',' << column;
-  out << '\n';
   for (std::size_t i = 0; i < results.size(); ++i) {
     out << format_exact(results.bd[2 * i]) << ',' << format_exact(results.bd[2 * i + 1]) << ','
         << format_exact(results.reward[i]) << ',' << results.area[i];

@@ -19,7 +19,9 @@ std::string metrics_csv(const std::vector<MetricsRow>& rows, int reward_areas,
 std::string table_csv(const NamedTable& table);
 // g0..g<P-1>,bd_x,bd_y,reward,area,evaluation
 std::string policies_csv(const PolicySet& policies);
-// bd_x,bd_y,reward,area,<task final-state columns>
-std::string replay_csv(const Evaluations& results, const std::vector<std::string>& state_columns);
+// Replay mode's results, written a block at a time: the header row
+// bd_x,bd_y,reward,area,<task final-state columns>, then each block's rows.
+std::string replay_csv_header(const std::vector<std::string>& state_columns);
+std::string replay_csv_rows(const Evaluations& results);
 
 }  // namespace serene

@@ -8,11 +8,12 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "experiment/atomic_file.hpp"
 #include "experiment/checkpoint_file.hpp"
-#include "experiment/genome_file.hpp"
+#include "experiment/csv.hpp"
 #include "experiment/journal_evaluator.hpp"
 #include "experiment/metrics_log.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/progress.hpp"
+#include "experiment/replay.hpp"
 #include "experiment/run_files.hpp"
 
 namespace serene {
@@ -82,15 +83,23 @@ json row_json(const MetricsRow& row) {
           {"evals_per_area", row.evals_area}};
 }
 
+// A replay given a flag only a search reads would silently ignore it.
+void refuse_search_flags(const CLI::App& app) {
+  std::string given;
+  for (const std::string& flag : given_search_flags(app)) given += (given.empty() ? "" : ", ") + flag;
+  if (!given.empty()) throw UsageError("--eval replays the genomes as given; only a search reads " + given);
+}
+
 int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& evaluator) {
   as_usage_error([&] { check_output_file(config.out, config.overwrite); });
-  const GenomeMatrix genomes =
-      as_usage_error([&] { return read_genome_file(config.eval, evaluator.problem().genome_size); });
-  Evaluations results;
-  evaluator.evaluate(genomes, results);
-  write_file_atomically(config.out, replay_csv(results, evaluator.final_state_columns()));
+  std::size_t replayed = 0;
+  try {
+    replayed = replay_genome_file(config.eval, evaluator, config.out);
+  } catch (const BadInputFile& error) {
+    throw UsageError(error.what());
+  }
   if (!config.quiet)
-    std::cout << "serene_" << task.name << ": replayed " << genomes.rows() << " genomes into " << config.out << '\n';
+    std::cout << "serene_" << task.name << ": replayed " << replayed << " genomes into " << config.out << '\n';
   return 0;
 }
 
@@ -334,6 +343,7 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
   try {
     std::optional<Checkpoint> resumed;
     if (!config.resume.empty()) resumed = prepare_resume(app, config, task, command_line);
+    if (!config.eval.empty()) refuse_search_flags(app);
     as_usage_error([&] { check_run_config(config); });
     const std::unique_ptr<BatchEvaluator> evaluator = as_usage_error([&] {
       return task.make_evaluator(TaskRuntime{config.threads, config.episode_steps, config.search.seed}, config.own);

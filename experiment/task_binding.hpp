@@ -27,6 +27,9 @@ struct TaskRuntime {
 struct TaskBinding {
   std::string name;  // "redarm": the binary is serene_<name>
   int default_episode_steps = 0;
+  // Whether its evaluator draws from --seed (TaskRuntime::seed), so that a
+  // replay (--eval) takes --seed too.
+  bool evaluator_uses_seed = false;
   // Registers the task's own flags, bound to its settings in `own`.
   std::function<void(CLI::App& app, PluginSettings& own)> add_options;
   // The task's settings and constants, for config.json's "task_settings";

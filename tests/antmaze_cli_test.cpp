@@ -47,6 +47,23 @@ TEST_F(AntmazeBinary, ReplayWritesTheTorsosWorldPosition) {
   }
 }
 
+// The ant's reset noise is drawn from --seed, so a replay takes --seed (the
+// run's, to replay its outcomes) where the other tasks refuse it.
+TEST_F(AntmazeBinary, ReplayTakesTheSeedOfTheResetNoise) {
+  const GenomeMatrix genomes = serene::testing::read_golden("antmaze_golden.csv").genomes();
+  std::string row;
+  for (std::size_t g = 0; g < genomes.genome_size(); ++g) row += (g ? "," : "") + format_exact(genomes.row(0)[g]);
+  const std::string replay = "--eval " + write_file("genomes.csv", row + "\n").string() + " --episode-steps 5 ";
+  const auto replayed = [&](const std::string& seed) {
+    const auto output = dir_ / ("seed" + seed + ".csv");
+    const auto result = run(replay + "--seed " + seed + " --out " + output.string());
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return slurp(output);
+  };
+  EXPECT_NE(replayed("1"), replayed("2"));
+  expect_error(replay + "--budget 6 --out " + (dir_ / "r.csv").string(), "only a search reads --budget");
+}
+
 TEST_F(AntmazeBinary, AShortExperimentRecordsTheTaskSettings) {
   const auto out = dir_ / "run";
   const auto result =

@@ -157,10 +157,9 @@ TEST_F(RedarmBinary, NumbersOutsideTheirFlagsRangeAreRefused) {
   // The edges of a range are accepted, and a leading zero is decimal, not octal.
   const fs::path good = write_file("good.csv", constant_genome_row("0.3") + "\n");
   const fs::path results = dir_ / "r.csv";
-  ASSERT_EQ(run("--eval " + good.string() + " --threads 256 --seed 18446744073709551615 --episode-steps 010 --out " +
-                results.string())
-                .exit_code,
+  ASSERT_EQ(run("--eval " + good.string() + " --threads 256 --episode-steps 010 --out " + results.string()).exit_code,
             0);
+  EXPECT_EQ(run("--algo rnd --budget 1 --seed 18446744073709551615 --out " + (dir_ / "seed").string()).exit_code, 0);
   const fs::path ten = dir_ / "ten.csv";
   ASSERT_EQ(run("--eval " + good.string() + " --episode-steps 10 --out " + ten.string()).exit_code, 0);
   EXPECT_EQ(slurp(results), slurp(ten));
@@ -179,6 +178,23 @@ TEST_F(RedarmBinary, BadGenomeFilesAreOneLineErrors) {
   expect_error("--eval " + word.string() + " --out " + out.string(), "word.csv:2: gene 0 is not a number");
   expect_error("--eval " + (dir_ / "missing.csv").string() + " --out " + out.string(), "cannot read");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A replay reads genomes, not a search's settings: a flag it would ignore is
+// refused, naming it; the flags both modes read are taken.
+TEST_F(RedarmBinary, ReplayRefusesTheFlagsOfASearch) {
+  const fs::path good = write_file("good.csv", constant_genome_row("0.2") + "\n");
+  const std::string replay = "--eval " + good.string() + " --out " + (dir_ / "results.csv").string() + " ";
+  for (const std::string flag : {"--algo ns", "--budget 10", "--seed 3", "--metrics-every 5", "--checkpoint-every 5",
+                                 "--pop-size 10", "--sigma 0.5", "--novelty-k 3", "--chunk-size 50",
+                                 "--me-batch 10", "--cmame-ranking released"})
+    expect_error(replay + flag,
+                 "--eval replays the genomes as given; only a search reads " + flag.substr(0, flag.find(' ')));
+  expect_error(replay + "--budget 10 --seed 3", "only a search reads --budget, --seed");
+  EXPECT_FALSE(fs::exists(dir_ / "results.csv"));
+  const Result taken = run(replay + "--threads 1 --episode-steps 20 --reward-mode stop --quiet --overwrite");
+  EXPECT_EQ(taken.exit_code, 0) << taken.err;
+  EXPECT_TRUE(fs::exists(dir_ / "results.csv"));
 }
 
 // A first row is a header only if no cell of it is a number: a typo in the

@@ -22,6 +22,7 @@ TaskBinding antmaze_binding() {
   TaskBinding task;
   task.name = "antmaze";
   task.default_episode_steps = antmaze::kEpisodeSteps;
+  task.evaluator_uses_seed = true;  // the reset noise
   task.add_options = [](CLI::App& app, PluginSettings& own) {
     AntmazeFlags& flags = own.get<AntmazeFlags>();
     app.add_option("--model", flags.model_path, "MJCF model of the ant in the maze")->capture_default_str();

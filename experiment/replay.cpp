@@ -1,0 +1,30 @@
+#include "experiment/replay.hpp"
+
+#include "experiment/atomic_file.hpp"
+#include "experiment/genome_file.hpp"
+#include "experiment/run_files.hpp"
+
+namespace serene {
+
+std::size_t replay_genome_file(const std::string& genomes_path, BatchEvaluator& evaluator,
+                               const std::string& results_path, std::size_t block_rows) {
+  GenomeFileReader genomes(genomes_path, evaluator.problem().genome_size);
+  AtomicFileWriter results_file(results_path);
+  results_file.write(replay_csv_header(evaluator.final_state_columns()));
+  GenomeMatrix block;
+  Evaluations results;
+  std::size_t replayed = 0;
+  while (genomes.read_block(block_rows, block)) {
+    try {
+      evaluator.evaluate(block, results);
+    } catch (const NonFiniteValue& error) {
+      throw error.renumbered(replayed);
+    }
+    results_file.write(replay_csv_rows(results));
+    replayed += block.rows();
+  }
+  results_file.commit();
+  return replayed;
+}
+
+}  // namespace serene
