@@ -20,6 +20,11 @@ RunConfig default_run_config(const TaskBinding& task, const RankWorld& world) {
   return config;
 }
 
+namespace {
+// The option group of the flags only a search reads.
+const char* const kSearchFlags = "Search (not with --eval)";
+}  // namespace
+
 void add_search_options(CLI::App& app, AlgorithmSettings& search) {
   app.add_option("--pop-size", search.population, "Population size M (RND: genomes per generation)")
       ->transform(whole_number_in(1))
@@ -39,15 +44,19 @@ void add_search_options(CLI::App& app, AlgorithmSettings& search) {
 }
 
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) {
-  app.add_option("--algo", config.algorithm, "Search algorithm: " + [] {
+  // Every flag a replay has no use for goes in this group (a replay refuses
+  // them all); those both modes read stay on `app`.
+  CLI::App& search = *app.add_option_group(kSearchFlags);
+  search.add_option("--algo", config.algorithm, "Search algorithm: " + [] {
     std::string names;
     for (const std::string& n : algorithm_names()) names += (names.empty() ? "" : "|") + n;
     return names;
   }())->capture_default_str();
-  app.add_option("--budget", config.budget, "Evaluations to spend (the paper: 500000)")
+  search.add_option("--budget", config.budget, "Evaluations to spend (the paper: 500000)")
       ->transform(whole_number_in(1L))
       ->capture_default_str();
-  app.add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")
+  (task.evaluator_uses_seed ? app : search)
+      .add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")
       ->transform(whole_number_in<std::uint64_t>(0))
       ->capture_default_str();
   app.add_option("--threads", config.threads,
@@ -63,18 +72,25 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   app.add_option("--episode-steps", config.episode_steps, "Steps of an episode")
       ->transform(whole_number_in(1))
       ->capture_default_str();
-  app.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
+  search.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
       ->transform(whole_number_in(1L))
       ->capture_default_str();
-  app.add_option("--checkpoint-every", config.checkpoint_every,
-                 "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
+  search.add_option("--checkpoint-every", config.checkpoint_every,
+                    "Save the run's state to --out/checkpoint.bin every N evaluations (default: never)")
       ->transform(whole_number_in(1L));
   app.add_option("--resume", config.resume,
                  "Continue the run in this folder from its checkpoint, with its own settings "
                  "(--threads may change; other flags given must agree)");
-  add_search_options(app, config.search);
-  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(app, config.own);
+  add_search_options(search, config.search);
+  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(search, config.own);
   if (task.add_options) task.add_options(app, config.own);
+}
+
+std::vector<std::string> given_search_flags(const CLI::App& app) {
+  std::vector<std::string> given;
+  for (const CLI::Option* option : app.get_option_group(kSearchFlags)->get_options())
+    if (option->count() > 0) given.push_back(option->get_name());
+  return given;
 }
 
 void check_search_settings(const AlgorithmSettings& search) {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "algorithms/algorithm.hpp"
 #include "engine/plugin_settings.hpp"
@@ -44,6 +45,12 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task);
 // The flags of the settings every algorithm shares (--pop-size, --sigma, ...),
 // bound to `search`; the Python module takes them as keyword arguments.
 void add_search_options(CLI::App& app, AlgorithmSettings& search);
+
+// The flags given on `app`'s command line that only a search reads (the
+// algorithm, budget, seed, metrics, checkpoints and every algorithm's own
+// settings; --seed too unless the task's evaluator draws from it): a replay
+// (--eval) refuses them, having no use for them.
+std::vector<std::string> given_search_flags(const CLI::App& app);
 
 // Throws std::invalid_argument naming the flag of the first bad setting.
 void check_search_settings(const AlgorithmSettings& search);

@@ -77,12 +77,17 @@ std::string policies_csv(const PolicySet& policies) {
   return out.str();
 }
 
-std::string replay_csv(const Evaluations& results, const std::vector<std::string>& state_columns) {
+std::string replay_csv_header(std::size_t bd_dims, const std::vector<std::string>& state_columns) {
   std::ostringstream out;
-  write_bd_header(out, results.bd_dims);
+  write_bd_header(out, bd_dims);
   out << "reward,area";
   for (const std::string& column : state_columns) out << ',' << column;
   out << '\n';
+  return out.str();
+}
+
+std::string replay_csv_rows(const Evaluations& results) {
+  std::ostringstream out;
   for (std::size_t i = 0; i < results.size(); ++i) {
     write_bd(out, results.bd_of(i), results.bd_dims);
     out << format_exact(results.reward[i]) << ',' << results.area[i];

@@ -31,6 +31,9 @@ struct TaskBinding {
   // Its BD's dimensions, as its evaluator's problem() has them: --resume
   // reads the checkpoint before the evaluator exists.
   std::size_t bd_dims = 2;
+  // Whether its evaluator draws from --seed (TaskRuntime::seed), so that a
+  // replay (--eval) takes --seed too.
+  bool evaluator_uses_seed = false;
   // Registers the task's own flags, bound to its settings in `own`.
   std::function<void(CLI::App& app, PluginSettings& own)> add_options;
   // The task's settings and constants, for config.json's "task_settings";

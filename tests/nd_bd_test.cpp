@@ -204,7 +204,7 @@ TEST_P(AnyDimension, FilesHaveOneBdColumnPerDimension) {
   for (std::size_t g = 0; g < dims(); ++g) genome_header += "g" + std::to_string(g) + ",";
   EXPECT_EQ(header, genome_header + bd_header + "reward,area,evaluation");
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
-  std::istringstream replay(replay_csv(policies.outcomes, {}));
+  std::istringstream replay(replay_csv_header(dims(), {}) + replay_csv_rows(policies.outcomes));
   std::getline(replay, header);
   EXPECT_EQ(header, bd_header + "reward,area");
 }
