@@ -128,6 +128,17 @@ TEST(CampaignGrid, RecordRoundTripsThroughJson) {
   EXPECT_EQ(back.budgets, grid.budgets);
   EXPECT_EQ(back.run_arguments, grid.run_arguments);
   expect_refused([] { grid_from_json(nlohmann::json{{"tasks", {"redarm"}}}); }, "");
+  // A seed or budget that is not a whole number is refused, not cast (1e308
+  // does not fit an integer at all).
+  for (const char* field : {"seeds", "budgets"})
+    for (const char* odd : {"1e308", "2.5", "\"3\""}) {
+      nlohmann::json record = grid_json(grid);
+      if (std::string(field) == "seeds")
+        record["seeds"][0] = nlohmann::json::parse(odd);
+      else
+        record["budgets"]["redarm"] = nlohmann::json::parse(odd);
+      expect_refused([&] { grid_from_json(record); }, std::string(field) + " must be whole numbers");
+    }
 }
 
 TEST(CampaignGrid, ReconcileExtendsOnlyWhenAskedAndNeverChangesBudgetsOrRunFlags) {

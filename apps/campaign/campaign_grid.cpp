@@ -63,6 +63,14 @@ std::string describe(const CampaignGrid& grid) {
   return "tasks " + join(grid.tasks) + "; algorithms " + join(grid.algorithms) + "; seeds " + seeds_text(grid.seeds);
 }
 
+// Seeds and budgets are whole numbers: get_to would cast a fraction, and a
+// number past the integer's range (1e308) is undefined behaviour.
+void require_whole_numbers(const nlohmann::json& numbers, const std::string& name) {
+  for (const nlohmann::json& number : numbers)
+    if (!number.is_number_integer())
+      throw std::invalid_argument(name + " must be whole numbers (got " + number.dump() + ")");
+}
+
 }  // namespace
 
 std::string run_name(const RunSpec& run) {
@@ -162,7 +170,9 @@ CampaignGrid grid_from_json(const nlohmann::json& record) {
     CampaignGrid grid;
     record.at("tasks").get_to(grid.tasks);
     record.at("algorithms").get_to(grid.algorithms);
+    require_whole_numbers(record.at("seeds"), "seeds");
     record.at("seeds").get_to(grid.seeds);
+    require_whole_numbers(record.at("budgets"), "budgets");
     record.at("budgets").get_to(grid.budgets);
     record.at("run_arguments").get_to(grid.run_arguments);
     for (const std::string& task : grid.tasks)
