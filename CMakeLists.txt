@@ -15,6 +15,17 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 # libfastsim arithmetic then drifts by an ulp. Keep it off.
 add_compile_options(-ffp-contract=off -fno-tree-slp-vectorize -Wall -Wextra)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer, for the CI's sanitizer job
+# (scripts/test-sanitize.sh). GCC leaves float-cast-overflow out of
+# "undefined"; a NaN or huge double cast to an index is just what bad input
+# produces. Every finding stops the process: none is only printed.
+option(SERENE_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow" OFF)
+if(SERENE_SANITIZE)
+  set(sanitize_flags -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_compile_options(${sanitize_flags} -fno-omit-frame-pointer -g1)
+  add_link_options(${sanitize_flags})
+endif()
+
 set(SERENE_WITH_MUJOCO AUTO CACHE STRING "Build the ant-maze task: AUTO (if libmujoco-dev is found), ON or OFF")
 set_property(CACHE SERENE_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
 set(SERENE_WITH_MPI AUTO CACHE STRING "Spread a run's batches over MPI ranks: AUTO (if an MPI library is found), ON or OFF")

@@ -29,4 +29,14 @@ if(mujoco_FOUND)
 endif()
 
 include(GoogleTest)
-gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60)
+if(SERENE_SANITIZE)
+  # The sanitizer job's subset (scripts/test-sanitize.sh), label "sanitize":
+  # every test but the slowest ant replay, whose code the others run too, and
+  # the plots, which test Python scripts.
+  set(SERENE_SANITIZE_TESTS "*:-AntmazeGoldenSlow.*:CampaignPlot.*" CACHE STRING
+      "GoogleTest filter of the tests a sanitizer build runs")
+  gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SERENE_SANITIZE_TESTS}"
+                       PROPERTIES LABELS sanitize)
+else()
+  gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60)
+endif()
