@@ -7,9 +7,6 @@ namespace serene {
 
 namespace {
 
-// The BD dimensions of the seam (ProblemInfo, Evaluations: 2 today).
-constexpr std::size_t kSeamBdDims = 2;
-
 using RowMajorDoubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 std::string shape_text(const py::array& array) {
@@ -45,10 +42,14 @@ void check_finite(const RowMajorDoubles& values, const std::string& name, std::s
                             std::to_string(data[i]) + ")");
 }
 
-void check_bd_dims(std::size_t dims) {
-  if (dims != kSeamBdDims)
-    throw py::value_error("BDs of " + std::to_string(dims) + " dimensions are not supported yet (only " +
-                          std::to_string(kSeamBdDims) + ")");
+// The largest BD the coverage grid takes (docs/choices.md: cells per axis at least 2,
+// at most 2^24 cells).
+constexpr std::size_t kMaxBdDims = 24;
+
+void check_bd_dims(std::size_t dims, const std::string& name) {
+  if (dims < 1 || dims > kMaxBdDims)
+    throw py::value_error(name + " must have 1 to " + std::to_string(kMaxBdDims) + " dimensions (got " +
+                          std::to_string(dims) + ")");
 }
 
 py::array_t<double> doubles_to_array(const double* values, std::vector<py::ssize_t> shape) {
@@ -71,11 +72,13 @@ ProblemInfo problem_from_python(long genome_size, const BdBounds& bd_bounds, int
   if (genome_size < 1)
     throw py::value_error("genome_size must be at least 1 (got " + std::to_string(genome_size) + ")");
   if (reward_areas < 0) throw py::value_error("reward_areas must not be negative");
-  check_bd_dims(bd_bounds.size());
+  check_bd_dims(bd_bounds.size(), "bd_bounds");
   ProblemInfo problem;
   problem.genome_size = static_cast<std::size_t>(genome_size);
   problem.reward_areas = reward_areas;
-  for (std::size_t d = 0; d < kSeamBdDims; ++d) {
+  problem.bd_lower.assign(bd_bounds.size(), 0.0);
+  problem.bd_upper.assign(bd_bounds.size(), 0.0);
+  for (std::size_t d = 0; d < bd_bounds.size(); ++d) {
     const auto [lower, upper] = bd_bounds[d];
     if (!std::isfinite(lower) || !std::isfinite(upper) || !(lower < upper))
       throw py::value_error("bd_bounds[" + std::to_string(d) + "] must be finite with lower < upper");
@@ -87,7 +90,7 @@ ProblemInfo problem_from_python(long genome_size, const BdBounds& bd_bounds, int
 
 BdBounds bd_bounds_of(const ProblemInfo& problem) {
   BdBounds bounds;
-  for (std::size_t d = 0; d < kSeamBdDims; ++d) bounds.emplace_back(problem.bd_lower[d], problem.bd_upper[d]);
+  for (std::size_t d = 0; d < problem.bd_dims(); ++d) bounds.emplace_back(problem.bd_lower[d], problem.bd_upper[d]);
   return bounds;
 }
 
@@ -110,7 +113,7 @@ py::array_t<double> genomes_to_array(const GenomeMatrix& genomes) {
 py::dict evaluations_to_arrays(const Evaluations& outcomes, const std::vector<std::string>& state_columns) {
   const auto n = static_cast<py::ssize_t>(outcomes.size());
   py::dict arrays;
-  arrays["bd"] = doubles_to_array(outcomes.bd.data(), {n, static_cast<py::ssize_t>(kSeamBdDims)});
+  arrays["bd"] = doubles_to_array(outcomes.bd.data(), {n, static_cast<py::ssize_t>(outcomes.bd_dims)});
   arrays["reward"] = doubles_to_array(outcomes.reward.data(), {n});
   arrays["area"] = wholes_to_array(outcomes.area);
   py::dict extra;
@@ -126,17 +129,20 @@ py::dict evaluations_to_arrays(const Evaluations& outcomes, const std::vector<st
 Evaluations evaluations_from_arrays(const py::handle& bd, const py::handle& reward, const py::handle& area,
                                     const ProblemInfo& problem) {
   const RowMajorDoubles bds = real_array(bd, "bd", 2);
-  check_bd_dims(static_cast<std::size_t>(bds.shape(1)));
+  if (static_cast<std::size_t>(bds.shape(1)) != problem.bd_dims())
+    throw py::value_error("bd must have " + std::to_string(problem.bd_dims()) + " columns, the problem's BD dimensions (got shape " +
+                          shape_text(bds) + ")");
   const RowMajorDoubles rewards = real_array(reward, "reward", 1);
   const py::array areas = numpy_array(area, "area", 1, "iu", "whole numbers (an integer dtype)");
   const py::ssize_t n = bds.shape(0);
   if (rewards.shape(0) != n || areas.shape(0) != n)
     throw py::value_error("bd, reward and area must have one row per genome (got " + std::to_string(n) + ", " +
                           std::to_string(rewards.shape(0)) + " and " + std::to_string(areas.shape(0)) + ")");
-  check_finite(bds, "bd", kSeamBdDims);
+  check_finite(bds, "bd", problem.bd_dims());
   check_finite(rewards, "reward", 1);
   const auto area_values = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(areas);
   Evaluations outcomes;
+  outcomes.bd_dims = problem.bd_dims();
   outcomes.resize(static_cast<std::size_t>(n), 0);
   for (py::ssize_t i = 0; i < n; ++i) {
     const std::int64_t a = area_values.data()[i];

@@ -112,13 +112,38 @@ def test_settings_are_checked_by_the_algorithms_flags():
     assert algorithms.Serene(POINT, chunk_size=600, sigma=0.25).settings["serene"]["chunk"] == 600
 
 
-def test_bd_dimensions_other_than_two_are_not_supported_yet():
-    for bounds in ([(0.0, 1.0)], [(0.0, 1.0)] * 3):
-        with pytest.raises(ValueError, match="BDs of %d dimensions are not supported yet" % len(bounds)):
+def squashed_first_genes(dims):
+    """A task of `dims` BD dimensions: the first genes squashed into [0, 1], rewarded near 0.5."""
+    def evaluate(genomes):
+        bd = 1.0 / (1.0 + np.exp(-genomes[:, :dims]))
+        distance = np.linalg.norm(bd - 0.5, axis=1)
+        rewarded = distance < 0.2
+        return serene.Evaluations(bd, np.where(rewarded, 1.0 - distance / 0.2, 0.0), np.where(rewarded, 0, -1))
+    return evaluate
+
+
+@pytest.mark.parametrize("dims", [1, 3, 8])
+def test_a_problem_of_any_bd_dimension_runs_and_archives_its_bds(dims):
+    problem = serene.Problem(genome_size=dims + 2, bd_bounds=[(0.0, 1.0)] * dims, reward_areas=1)
+    evaluate = squashed_first_genes(dims)
+    for make in (algorithms.NoveltySearch, algorithms.Serene, algorithms.MapElites):
+        search = make(problem, seed=3, budget=1200, **({"chunk_size": 300} if make is algorithms.Serene else {}))
+        search.run(evaluate, 1200)
+        assert search.done
+        archive = search.archives["elites" if make is algorithms.MapElites else "novelty"]
+        assert archive.bd.shape == (len(archive.genomes), dims)
+        # Each archived BD is what the task gives its genome.
+        np.testing.assert_array_equal(archive.bd, evaluate(archive.genomes).bd)
+        assert 0 < search.metrics["coverage"] <= 1
+
+
+def test_bd_dimensions_outside_the_grid_or_a_tell_of_other_dimensions_are_refused():
+    for bounds in ([], [(0.0, 1.0)] * 25):
+        with pytest.raises(ValueError, match="bd_bounds must have 1 to 24 dimensions"):
             algorithms.NoveltySearch(serene.Problem(genome_size=3, bd_bounds=bounds))
     search = algorithms.NoveltySearch(POINT, budget=200)
     genomes = search.ask()
-    with pytest.raises(ValueError, match="BDs of 3 dimensions"):
+    with pytest.raises(ValueError, match="bd must have 2 columns"):
         search.tell(serene.Evaluations(np.zeros((len(genomes), 3)), np.zeros(len(genomes)), np.full(len(genomes), -1)))
 
 
