@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -177,6 +178,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
 }
 
 Checkpoint read_checkpoint(const std::string& path, std::size_t bd_dims) {
+  // A FIFO or a device there would block the read or never end it.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw CheckpointError(path + " is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError("cannot read " + path);
   std::ostringstream bytes;

@@ -151,8 +151,20 @@ json result_settings(json config) {
 
 namespace {
 
-// A JSON value's type as config.json's reader sees it: any number is a number.
-std::string kind_of(const json& value) { return value.is_number() ? "number" : value.type_name(); }
+// A JSON value's type as config.json's reader sees it: a whole number, or any
+// other number (a real setting also takes a whole number), or JSON's own type.
+std::string kind_of(const json& value) {
+  return value.is_number_integer() ? "whole number" : value.is_number() ? "number" : value.type_name();
+}
+
+// Whether a stored value may stand where this build's record has `shape`: a
+// whole number where a whole number is read (1e308 would not fit), a number
+// where a real is.
+bool fits(const json& value, const json& shape) {
+  if (shape.is_number_integer()) return value.is_number_integer();
+  if (shape.is_number()) return value.is_number();
+  return kind_of(value) == kind_of(shape);
+}
 
 }  // namespace
 
@@ -177,7 +189,7 @@ void check_record_fields(const json& record, const TaskBinding& task) {
     const std::string name = pointer.substr(1);
     if (!record.contains(field)) throw std::invalid_argument(name + " is missing");
     const json& value = record.at(field);
-    if (kind_of(value) != kind_of(shape.at(field)))
+    if (!fits(value, shape.at(field)))
       throw std::invalid_argument(name + " must be a " + kind_of(shape.at(field)) + " (got " + value.dump() + ")");
   }
 }

@@ -7,7 +7,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-sanitize"
 "$root/scripts/install-deps.sh"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSERENE_SANITIZE=ON -DSERENE_BUILD_BENCH=OFF >/dev/null
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSERENE_SANITIZE=ON -DSERENE_BUILD_BENCH=OFF -DSERENE_BUILD_PYTHON=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
 # Every report goes to a file of its own (log_path, one per process): a test

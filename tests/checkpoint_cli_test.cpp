@@ -4,6 +4,7 @@
 // that cannot continue this run is refused without touching its folder.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -236,7 +237,7 @@ TEST_F(RedarmCheckpoints, RefusesWhatCannotContinueTheRun) {
 template <class Change>
 void rewrite_checkpoint(const fs::path& dir, Change change) {
   const std::string path = (dir / kCheckpointFileName).string();
-  Checkpoint checkpoint = read_checkpoint(path);
+  Checkpoint checkpoint = read_checkpoint(path, 2);
   change(checkpoint);
   write_checkpoint(path, checkpoint);
 }
@@ -298,11 +299,21 @@ TEST_F(RedarmCheckpoints, RefusesJournaledOutcomesNoEvaluationCouldGive) {
   EXPECT_EQ(run(resume).exit_code, 0);
 }
 
+TEST_F(RedarmCheckpoints, ACheckpointThatIsAFifoIsRefusedNotWaitedOn) {
+  const fs::path ns = interrupted_run("ns", "--algo ns --budget 1500 --checkpoint-every 600");
+  fs::remove(ns / kCheckpointFileName);
+  ASSERT_EQ(mkfifo((ns / kCheckpointFileName).c_str(), 0600), 0);
+  const Result result = run_command("timeout 60 " + std::string(SERENE_REDARM_BINARY) + " --resume " + ns.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_NE(result.err.find("checkpoint.bin is not a regular file"), std::string::npos) << result.err;
+}
+
 TEST_F(RedarmCheckpoints, RefusesMalformedSettingsNamingTheField) {
   const fs::path ns = interrupted_run("ns", "--algo ns --budget 1500 --checkpoint-every 600");
   const std::string resume = "--resume " + ns.string();
   const std::string good = slurp(ns / kCheckpointFileName);
-  const nlohmann::json settings = nlohmann::json::parse(read_checkpoint((ns / kCheckpointFileName).string()).settings);
+  const nlohmann::json settings = nlohmann::json::parse(read_checkpoint((ns / kCheckpointFileName).string(), 2).settings);
   const auto refused_with = [&](const std::string& what, auto change) {
     rewrite_checkpoint(ns, change);
     expect_refusal(resume, ns, what);
@@ -313,10 +324,19 @@ TEST_F(RedarmCheckpoints, RefusesMalformedSettingsNamingTheField) {
   };
   const std::string malformed = "checkpoint.bin is corrupt: its settings: ";
   refused_with(malformed + "not a JSON object (got array)", with_settings(nlohmann::json::array()));
-  refused_with(malformed + "not a JSON object (got number)", with_settings(7));
+  refused_with(malformed + "not a JSON object (got whole number)", with_settings(7));
   nlohmann::json changed = settings;
   changed["budget"] = "1500";
-  refused_with(malformed + "budget must be a number (got \"1500\")", with_settings(changed));
+  refused_with(malformed + "budget must be a whole number (got \"1500\")", with_settings(changed));
+  changed["budget"] = 1e308;  // a whole number's field cannot hold it
+  refused_with(malformed + "budget must be a whole number (got 1e+308)", with_settings(changed));
+  changed = settings;
+  changed["algorithm_settings"]["sigma"] = 1;  // a real's field takes a whole number
+  rewrite_checkpoint(ns, with_settings(changed));
+  const Result whole_sigma = run(resume);  // past the kind check; config.json then disagrees
+  EXPECT_NE(whole_sigma.err.find("sigma"), std::string::npos) << whole_sigma.err;
+  EXPECT_EQ(whole_sigma.err.find("must be a"), std::string::npos) << whole_sigma.err;
+  std::ofstream(ns / kCheckpointFileName, std::ios::binary) << good;
   changed = settings;
   changed["algorithm_settings"].erase("sigma");
   refused_with(malformed + "algorithm_settings/sigma is missing", with_settings(changed));

@@ -67,7 +67,7 @@ class FuzzCheckpoint : public serene::testing::FuzzBinaryTest {
     InputMutator mutator(seed);
     for (int n = 0; n < kCases && !HasFailure(); ++n) {
       const fs::path& base = bases_[mutator.below(bases_.size())];
-      Checkpoint checkpoint = read_checkpoint((base / kCheckpointFileName).string());
+      Checkpoint checkpoint = read_checkpoint((base / kCheckpointFileName).string(), 2);
       const std::string change = craft(mutator, checkpoint);
       SCOPED_TRACE("case " + std::to_string(n) + " on " + base.filename().string() + ": " + change);
       expect_resumed_or_refused(base, encode_checkpoint(checkpoint));
@@ -171,11 +171,8 @@ TEST_F(FuzzCheckpoint, CraftedJournalsResumeOrAreRefused) {
 }
 
 TEST_F(FuzzCheckpoint, CraftedOutcomesResumeOrAreRefused) {
-  // TODO(harden-state): journaled outcomes no task produces (a non-finite
-  // BD, an area outside -1..areas-1, a reward outside [0, 1]) corrupt the
-  // heap or stop the run with exit code 1; branch harden-state refuses them
-  // as a corrupt checkpoint. Enable this class when it is merged.
-  GTEST_SKIP() << "odd BDs, areas and rewards in a crafted checkpoint: refused on branch harden-state";
+  // Journaled outcomes no task produces (a non-finite BD, an area outside
+  // -1..areas-1, a reward outside [0, 1]) are refused as a corrupt checkpoint.
   fuzz_crafted(17, [](InputMutator& mutator, Checkpoint& checkpoint) {
     const std::size_t evaluation = mutator.below(checkpoint.journal.evaluations());
     const std::vector<int> odd_areas = {-2, 1, 2, 1000, std::numeric_limits<int>::max(), std::numeric_limits<int>::min()};
