@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "tasks/antmaze/ant_model.hpp"
 #include "tasks/antmaze/ant_simulator.hpp"
@@ -133,6 +134,40 @@ TEST(AntModel, AntGeoms) {
   }
 }
 
+// The original's walls, as boxes centred on (x, y) with half-sizes (half_x, half_y, 2).
+struct Wall {
+  const char* name;
+  double x, y, half_x, half_y;
+};
+const Wall kBorderWalls[] = {{"wall_north", 5, 40, 35, 0.3},
+                             {"wall_south", 5, -30, 35, 0.3},
+                             {"wall_east", 40, 5, 0.3, 35},
+                             {"wall_west", -30, 5, 0.3, 35}};
+const Wall kInnerWalls[] = {{"wall_inner_west", -15, 20, 0.3, 17},
+                            {"wall_inner_south", -3, -15, 13, 0.3},
+                            {"wall_inner_east", 10, -15, 0.3, 15}};
+
+void expect_box_wall(const mjModel& m, const Wall& wall) {
+  SCOPED_TRACE(wall.name);
+  const int g = mj_name2id(&m, mjOBJ_GEOM, wall.name);
+  ASSERT_GE(g, 0);
+  EXPECT_EQ(m.geom_type[g], mjGEOM_BOX);
+  EXPECT_EQ(m.geom_bodyid[g], 0);
+  EXPECT_EQ(m.geom_conaffinity[g], 1);
+  EXPECT_EQ(m.geom_pos[3 * g], wall.x);
+  EXPECT_EQ(m.geom_pos[3 * g + 1], wall.y);
+  EXPECT_EQ(m.geom_pos[3 * g + 2], 0);
+  EXPECT_EQ(m.geom_size[3 * g], wall.half_x);
+  EXPECT_EQ(m.geom_size[3 * g + 1], wall.half_y);
+  EXPECT_EQ(m.geom_size[3 * g + 2], 2);
+}
+
+int count_boxes(const mjModel& m) {
+  int boxes = 0;
+  for (int g = 0; g < m.ngeom; ++g) boxes += m.geom_type[g] == mjGEOM_BOX;
+  return boxes;
+}
+
 TEST(AntModel, FloorAndWalls) {
   const mjModel& m = shipped();
   const int floor = id_of(mjOBJ_GEOM, "floor");
@@ -141,30 +176,99 @@ TEST(AntModel, FloorAndWalls) {
   EXPECT_EQ(m.geom_pos[3 * floor + 1], 5);
   EXPECT_EQ(m.geom_size[3 * floor], 35);
   EXPECT_EQ(m.geom_size[3 * floor + 1], 35);
-  struct Wall {
-    const char* name;
-    double x, y, half_x, half_y;
-  };
-  const Wall walls[] = {{"wall_north", 5, 40, 35, 0.3},       {"wall_south", 5, -30, 35, 0.3},
-                        {"wall_east", 40, 5, 0.3, 35},        {"wall_west", -30, 5, 0.3, 35},
-                        {"wall_inner_west", -15, 20, 0.3, 17}, {"wall_inner_south", -3, -15, 13, 0.3},
-                        {"wall_inner_east", 10, -15, 0.3, 15}};
-  int boxes = 0;
-  for (int g = 0; g < m.ngeom; ++g) boxes += m.geom_type[g] == mjGEOM_BOX;
-  EXPECT_EQ(boxes, 7);
-  for (const Wall& wall : walls) {
+  EXPECT_EQ(count_boxes(m), 3);
+  for (const Wall& wall : kInnerWalls) expect_box_wall(m, wall);
+}
+
+TEST(AntModel, BorderPlanesAreTheBoxesInnerFaces) {
+  // Each border plane passes through the centre of its box's face towards the
+  // arena's centre, with that face's outward normal exactly (no rounding
+  // from the rotation), so inside the arena it is the same surface.
+  const mjModel& m = shipped();
+  mjData* d = mj_makeData(&m);
+  ASSERT_NE(d, nullptr);
+  mj_forward(&m, d);
+  for (const Wall& wall : kBorderWalls) {
     SCOPED_TRACE(wall.name);
     const int g = id_of(mjOBJ_GEOM, wall.name);
-    EXPECT_EQ(m.geom_type[g], mjGEOM_BOX);
+    EXPECT_EQ(m.geom_type[g], mjGEOM_PLANE);
     EXPECT_EQ(m.geom_bodyid[g], 0);
     EXPECT_EQ(m.geom_conaffinity[g], 1);
-    EXPECT_EQ(m.geom_pos[3 * g], wall.x);
-    EXPECT_EQ(m.geom_pos[3 * g + 1], wall.y);
-    EXPECT_EQ(m.geom_pos[3 * g + 2], 0);
-    EXPECT_EQ(m.geom_size[3 * g], wall.half_x);
-    EXPECT_EQ(m.geom_size[3 * g + 1], wall.half_y);
-    EXPECT_EQ(m.geom_size[3 * g + 2], 2);
+    const bool across_y = wall.half_x > wall.half_y;  // north or south: its inner face looks along y
+    const int axis = across_y ? 1 : 0;
+    const double centre = across_y ? wall.y : wall.x, half_thickness = across_y ? wall.half_y : wall.half_x;
+    const double inward = centre > kArenaCentre ? -1 : 1;
+    double face[3] = {wall.x, wall.y, 0};
+    face[axis] = centre + inward * half_thickness;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(d->geom_xpos[3 * g + k], face[k], 1e-12) << k;
+      EXPECT_EQ(d->geom_xmat[9 * g + 3 * k + 2], k == axis ? inward : 0) << k;  // the plane's z axis
+    }
   }
+  mj_deleteData(d);
+}
+
+// The contacts of the ant's geoms with one wall, the torso placed at x.
+struct WallContact {
+  int ant_geom;
+  double dist, pos[3], normal[3];  // the normal from the wall to the ant
+};
+
+std::vector<WallContact> wall_contacts(const mjModel& m, const char* wall, double x) {
+  mjData* d = mj_makeData(&m);
+  mj_resetData(&m, d);
+  d->qpos[0] = x;
+  mj_forward(&m, d);
+  const int w = mj_name2id(&m, mjOBJ_GEOM, wall);
+  std::vector<WallContact> contacts;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& contact = d->contact[c];
+    if (contact.geom1 != w && contact.geom2 != w) continue;
+    const bool wall_first = contact.geom1 == w;  // MuJoCo's normal points from geom1 to geom2
+    WallContact found{wall_first ? contact.geom2 : contact.geom1, contact.dist, {}, {}};
+    for (int k = 0; k < 3; ++k) {
+      found.pos[k] = contact.pos[k];
+      found.normal[k] = wall_first ? contact.frame[k] : -contact.frame[k];
+    }
+    contacts.push_back(found);
+  }
+  mj_deleteData(d);
+  return contacts;
+}
+
+TEST(AntModel, AtABorderWallThePlaneGivesTheBoxsContacts) {
+  // The torso 0.8 m from the west wall's face: two feet reach into it. The
+  // plane comes first in MuJoCo's pairs and the box second, so only the
+  // rounding differs.
+  const AntModel boxes(box_walls_model_path());
+  const std::vector<WallContact> plane = wall_contacts(shipped(), "wall_west", -28.9);
+  const std::vector<WallContact> box = wall_contacts(*boxes.compiled(), "wall_west", -28.9);
+  ASSERT_EQ(plane.size(), 2u);
+  ASSERT_EQ(box.size(), plane.size());
+  for (std::size_t c = 0; c < plane.size(); ++c) {
+    SCOPED_TRACE(mj_id2name(&shipped(), mjOBJ_GEOM, plane[c].ant_geom));
+    EXPECT_EQ(box[c].ant_geom, plane[c].ant_geom);
+    EXPECT_LT(plane[c].dist, 0);
+    EXPECT_NEAR(box[c].dist, plane[c].dist, 1e-14);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(box[c].pos[k], plane[c].pos[k], 1e-13) << k;
+      EXPECT_NEAR(box[c].normal[k], plane[c].normal[k], 1e-15) << k;
+    }
+  }
+}
+
+TEST(AntModel, TheBoxWallsModelHasTheOriginalsGeometry) {
+  const AntModel boxes(box_walls_model_path());
+  const mjModel& m = *boxes.compiled();
+  EXPECT_EQ(count_boxes(m), 7);
+  for (const Wall& wall : kBorderWalls) expect_box_wall(m, wall);
+  for (const Wall& wall : kInnerWalls) expect_box_wall(m, wall);
+  // The rest is the shipped model's: the ant, its masses, the options.
+  const mjModel& shipped_model = shipped();
+  ASSERT_EQ(m.nbody, shipped_model.nbody);
+  for (int b = 0; b < m.nbody; ++b) EXPECT_EQ(m.body_mass[b], shipped_model.body_mass[b]) << b;
+  EXPECT_EQ(m.opt.integrator, shipped_model.opt.integrator);
+  EXPECT_EQ(m.opt.timestep, shipped_model.opt.timestep);
 }
 
 TEST(AntModel, EachSimulationReservesFewMegabytes) {

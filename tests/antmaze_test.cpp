@@ -82,11 +82,12 @@ TEST(AntmazeGolden, TorsoOverTheFirstTenControlStepsOfAll28Genomes) {
 // Exact: a 1e-14 change of the controls moves 26 of 48 ants by more than 0.1
 // at step 300 (tests/data/README.md, "Ant maze"), so only bit-identical arithmetic matches. It holds
 // with this MuJoCo (Debian's 2.2.2) and glibc's exp on an FMA-capable x86-64.
-void expect_golden_final_positions(int steps, std::size_t expected_rows) {
+void expect_golden_final_positions(int steps, std::size_t expected_rows,
+                                   std::shared_ptr<const AntModel> model = shipped_model()) {
   const GoldenTable golden = read_golden("antmaze_golden.csv");
   const GoldenRuns runs = golden_runs(golden, steps);
   ASSERT_EQ(runs.genomes.rows(), expected_rows);
-  AntmazeEvaluator evaluator(shipped_model(), without_noise(steps));
+  AntmazeEvaluator evaluator(std::move(model), without_noise(steps));
   Evaluations out;
   evaluator.evaluate(runs.genomes, out);
   for (std::size_t k = 0; k < runs.genomes.rows(); ++k) {
@@ -102,6 +103,12 @@ void expect_golden_final_positions(int steps, std::size_t expected_rows) {
 }
 
 TEST(AntmazeGolden, All28FinalPositionsAfter300StepsBitIdentical) { expect_golden_final_positions(300, 28); }
+
+// The original's geometry (every wall a box) gives the same doubles: no
+// golden ant touches a wall.
+TEST(AntmazeGolden, TheBoxWallsModelAfter300StepsBitIdentical) {
+  expect_golden_final_positions(300, 28, std::make_shared<const AntModel>(box_walls_model_path()));
+}
 
 // About 6 s on 2 threads: 8 episodes of 3000 control steps.
 TEST(AntmazeGoldenSlow, Ids0To7After3000StepsBitIdentical) { expect_golden_final_positions(3000, 8); }

@@ -23,7 +23,8 @@ add_library(serene_task_antmaze STATIC
 target_link_libraries(serene_task_antmaze PUBLIC serene_engine mujoco::mujoco)
 # The model ships with the project (default_model_path()); --model points elsewhere.
 target_compile_definitions(serene_task_antmaze PRIVATE
-  SERENE_ANTMAZE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze.xml")
+  SERENE_ANTMAZE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze.xml"
+  SERENE_ANTMAZE_BOX_WALLS_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze_box_walls.xml")
 
 # The task as seen by the shared command line, for serene_antmaze and serene_campaign.
 add_library(serene_binding_antmaze STATIC antmaze_binding.cpp)

@@ -23,6 +23,7 @@ std::string one_line(std::string text) {
 }  // namespace
 
 const char* default_model_path() { return SERENE_ANTMAZE_MODEL; }
+const char* box_walls_model_path() { return SERENE_ANTMAZE_BOX_WALLS_MODEL; }
 
 AntModel::AntModel(const std::string& path) : model_(nullptr, mj_deleteModel) {
   mju_user_warning = ignore_warning;

@@ -10,6 +10,9 @@ namespace serene::antmaze {
 
 // The model that ships with the project (assets/ant_maze.xml).
 const char* default_model_path();
+// The same maze with the original's geometry, every wall a box
+// (assets/ant_maze_box_walls.xml): slower, for --model and comparisons.
+const char* box_walls_model_path();
 
 class AntModel {
  public:

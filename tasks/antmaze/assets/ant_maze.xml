@@ -25,6 +25,10 @@
     <default class="wall">
       <geom type="box" conaffinity="1" rgba="0.9 0.9 0.9 1"/>
     </default>
+    <!-- Its size only draws it: MuJoCo's planes are infinite. -->
+    <default class="border">
+      <geom type="plane" size="35 2 1" conaffinity="1" rgba="0.9 0.9 0.9 1"/>
+    </default>
   </default>
 
   <worldbody>
@@ -87,11 +91,18 @@
       </body>
     </body>
 
-    <!-- Walls, half-height 2: the border, then the maze's three inner walls. -->
-    <geom name="wall_north" class="wall" pos="5 40 0" size="35 0.3 2"/>
-    <geom name="wall_south" class="wall" pos="5 -30 0" size="35 0.3 2"/>
-    <geom name="wall_east" class="wall" pos="40 5 0" size="0.3 35 2"/>
-    <geom name="wall_west" class="wall" pos="-30 5 0" size="0.3 35 2"/>
+    <!-- The border: the original's boxes (half-size 35 x 0.3 x 2, centred on
+         x, y = -30 and 40) as planes at their inner faces, facing inwards.
+         Inside the arena it is the same surface, but a plane costs MuJoCo a
+         few dot products where a box 70 m long passes the bounding-sphere
+         test of every ant geom and goes to the box-capsule and the general
+         convex (ellipsoid) collision functions. Each quat has entries of 1/2,
+         so the rotation taking z to the normal is exact. -->
+    <geom name="wall_north" class="border" pos="5 39.7 0" quat="0.5 0.5 -0.5 0.5"/>
+    <geom name="wall_south" class="border" pos="5 -29.7 0" quat="0.5 -0.5 0.5 0.5"/>
+    <geom name="wall_east" class="border" pos="39.7 5 0" quat="0.5 -0.5 -0.5 0.5"/>
+    <geom name="wall_west" class="border" pos="-29.7 5 0" quat="0.5 0.5 0.5 0.5"/>
+    <!-- The maze's three inner walls, boxes of half-height 2. -->
     <geom name="wall_inner_west" class="wall" pos="-15 20 0" size="0.3 17 2"/>
     <geom name="wall_inner_south" class="wall" pos="-3 -15 0" size="13 0.3 2"/>
     <geom name="wall_inner_east" class="wall" pos="10 -15 0" size="0.3 15 2"/>
