@@ -3,9 +3,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -255,6 +259,102 @@ TEST(AntModel, AtABorderWallThePlaneGivesTheBoxsContacts) {
       EXPECT_NEAR(box[c].normal[k], plane[c].normal[k], 1e-15) << k;
     }
   }
+}
+
+bool is_wall(const mjModel& m, int g) { return std::string(mj_id2name(&m, mjOBJ_GEOM, g)).rfind("wall", 0) == 0; }
+
+TEST(AntModel, ContactPairsAreEachAntGeomWithTheFloorAndEachWall) {
+  // In the broadphase's order (ant body, world geom, the body's geom), with
+  // the parameters MuJoCo would mix from the two geoms.
+  const mjModel& m = shipped();
+  EXPECT_EQ(m.opt.collision, mjCOL_PAIR);
+  std::vector<int> world;
+  for (int g = 0; g < m.ngeom; ++g)
+    if (m.geom_bodyid[g] == 0) world.push_back(g);
+  ASSERT_EQ(world.size(), 8u);
+  const int ballast = id_of(mjOBJ_BODY, "ballast");
+  int p = 0;
+  for (int b = 1; b < m.nbody; ++b) {
+    if (b == ballast) continue;
+    for (int w : world)
+      for (int a = m.body_geomadr[b]; a < m.body_geomadr[b] + m.body_geomnum[b]; ++a, ++p) {
+        SCOPED_TRACE(std::string(mj_id2name(&m, mjOBJ_GEOM, a)) + " with " + mj_id2name(&m, mjOBJ_GEOM, w));
+        ASSERT_LT(p, m.npair);
+        EXPECT_EQ(m.pair_geom1[p], w);
+        EXPECT_EQ(m.pair_geom2[p], a);
+        EXPECT_EQ(m.pair_dim[p], std::max(m.geom_condim[a], m.geom_condim[w]));
+        EXPECT_EQ(m.pair_margin[p], std::max(m.geom_margin[a], m.geom_margin[w]));
+        EXPECT_EQ(m.pair_gap[p], 0);
+        const double* f1 = m.geom_friction + 3 * a;
+        const double* f2 = m.geom_friction + 3 * w;
+        const double mixed[5] = {std::max(f1[0], f2[0]), std::max(f1[0], f2[0]), std::max(f1[1], f2[1]),
+                                 std::max(f1[2], f2[2]), std::max(f1[2], f2[2])};
+        for (int k = 0; k < 5; ++k) EXPECT_EQ(m.pair_friction[5 * p + k], mixed[k]) << k;
+        // Both geoms have MuJoCo's default solver parameters, so their mix is those.
+        for (int k = 0; k < mjNREF; ++k) {
+          EXPECT_EQ(m.pair_solref[mjNREF * p + k], m.geom_solref[mjNREF * a + k]);
+          EXPECT_EQ(m.geom_solref[mjNREF * w + k], m.geom_solref[mjNREF * a + k]);
+        }
+        for (int k = 0; k < mjNIMP; ++k) {
+          EXPECT_EQ(m.pair_solimp[mjNIMP * p + k], m.geom_solimp[mjNIMP * a + k]);
+          EXPECT_EQ(m.geom_solimp[mjNIMP * w + k], m.geom_solimp[mjNIMP * a + k]);
+        }
+      }
+  }
+  EXPECT_EQ(p, m.npair);
+  EXPECT_EQ(m.npair, 14 * 8);
+}
+
+// The torso's final (x, y, z) after 30 control steps of random controls from
+// the free joint's pose `start` (x, y, z, quaternion), the legs at rest;
+// counts the contacts with a wall on the way.
+std::array<double, 3> pushed_ant(const mjModel& m, const std::array<double, 7>& start, std::uint64_t seed,
+                                 int& wall_contacts) {
+  mjData* d = mj_makeData(&m);
+  mj_resetData(&m, d);
+  std::copy(start.begin(), start.end(), d->qpos);
+  mju_normalize4(d->qpos + 3);
+  mj_forward(&m, d);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> control(-1, 1);
+  for (int step = 0; step < 30; ++step) {
+    for (int a = 0; a < m.nu; ++a) d->ctrl[a] = control(random);
+    for (int k = 0; k < kFrameSkip; ++k) {
+      mj_step(&m, d);
+      for (int c = 0; c < d->ncon; ++c)
+        wall_contacts += is_wall(m, d->contact[c].geom1) || is_wall(m, d->contact[c].geom2);
+    }
+  }
+  const std::array<double, 3> torso{d->qpos[0], d->qpos[1], d->qpos[2]};
+  mj_deleteData(d);
+  return torso;
+}
+
+TEST(AntModel, ThePairsGiveTheBroadphasesDoubles) {
+  // The same model with MuJoCo's broadphase instead of the pairs: the ant
+  // thrown at random heights and orientations against each border wall, into
+  // corners and against the inner walls, where several of its geoms touch the
+  // floor and a wall at once. In the order MuJoCo's compiler leaves the pairs,
+  // 6 of these 10 runs differ.
+  const mjModel& pairs = shipped();
+  mjModel* broadphase = mj_copyModel(nullptr, &pairs);
+  ASSERT_NE(broadphase, nullptr);
+  broadphase->npair = 0;
+  broadphase->opt.collision = mjCOL_ALL;
+  const double spots[][2] = {{-29.2, -25}, {-25, -29.2}, {39.2, 5},    {5, 39.2},  {39.2, 39.2},
+                             {-29.2, -29.2}, {-5, -14.6}, {-5, -15.4}, {-14.6, 20}, {10.4, -15}};
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  int with_pairs = 0, with_broadphase = 0;
+  for (std::uint64_t run = 0; run < 10; ++run) {
+    const std::array<double, 7> start{spots[run][0],   spots[run][1],   0.6 + 0.3 * uniform(random),
+                                      uniform(random), uniform(random), uniform(random), uniform(random)};
+    SCOPED_TRACE("run " + std::to_string(run));
+    EXPECT_EQ(pushed_ant(pairs, start, run, with_pairs), pushed_ant(*broadphase, start, run, with_broadphase));
+  }
+  EXPECT_GT(with_pairs, 100);
+  EXPECT_EQ(with_pairs, with_broadphase);
+  mj_deleteModel(broadphase);
 }
 
 TEST(AntModel, TheBoxWallsModelHasTheOriginalsGeometry) {

@@ -18,6 +18,7 @@ add_library(serene_task_antmaze STATIC
   ant_model.cpp
   ant_simulator.cpp
   antmaze_evaluator.cpp
+  contact_pairs.cpp
   reset_noise.cpp
 )
 target_link_libraries(serene_task_antmaze PUBLIC serene_engine mujoco::mujoco)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "tasks/antmaze/antmaze_spec.hpp"
+#include "tasks/antmaze/contact_pairs.hpp"
 
 namespace serene::antmaze {
 
@@ -30,6 +31,7 @@ AntModel::AntModel(const std::string& path) : model_(nullptr, mj_deleteModel) {
   char error[1024] = "";
   model_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
   if (!model_) throw std::runtime_error("cannot load ant model " + path + ": " + one_line(error));
+  order_pairs_like_the_broadphase(*model_);
   const mjModel& m = *model_;
   if (m.nq != kPositions || m.nv != kVelocities || m.nu != kMotors)
     throw std::runtime_error("ant model " + path + ": expected " + std::to_string(kPositions) + " positions, " +

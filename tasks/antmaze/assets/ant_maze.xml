@@ -6,7 +6,10 @@
        model weighs 25755: the ant then weighs 41.45 (torso 14.91), as in the
        original task. -->
   <compiler angle="degree" coordinate="local" inertiafromgeom="true" settotalmass="25755"/>
-  <option timestep="0.005" integrator="RK4" gravity="0 0 -9.81"/>
+  <!-- collision="predefined": only the <contact> pairs below are tested, so
+       MuJoCo skips its broadphase (a principal-axes frame and a sort of
+       the bodies, in each of RK4's four stages). -->
+  <option timestep="0.005" integrator="RK4" gravity="0 0 -9.81" collision="predefined"/>
   <!-- njmax and nconmax are MuJoCo's defaults, the original's limits. Its
        stack heuristic, 5 (njmax + nv)^2 numbers, reserves 10.6 MB per mjData;
        the ant's Newton solver needs about 900 + 7 numbers per constraint row
@@ -19,6 +22,8 @@
          with each other (conaffinity 0). -->
     <geom contype="1" conaffinity="0" condim="3" density="5" friction="1 0.5 0.5" margin="0.01"
           rgba="0.8 0.6 0.4 1"/>
+    <!-- What MuJoCo mixes from an ant geom and the floor or a wall. -->
+    <pair condim="3" friction="1 1 0.5 0.5 0.5" margin="0.01"/>
     <default class="leg">
       <geom type="capsule" size="0.08"/>
     </default>
@@ -114,6 +119,128 @@
       <geom name="ballast" type="ellipsoid" size="3 3 3" pos="0 0 100" conaffinity="1" rgba="0.9 0.2 0.2 1"/>
     </body>
   </worldbody>
+
+  <!-- Every pair the broadphase could find: each ant geom with the floor and
+       each wall, never with another ant geom or the ballast. MuJoCo's
+       compiler sorts them by body pair, unstably; AntModel then puts them in
+       the broadphase's order, as written here (the ant's bodies, then the
+       world's geoms, then the body's geoms), so the contacts come in the
+       same order: the same doubles (tasks/antmaze/contact_pairs.hpp). A geom
+       added to the model needs its pairs here. -->
+  <contact>
+    <pair geom1="floor" geom2="torso"/>
+    <pair geom1="floor" geom2="head"/>
+    <pair geom1="wall_north" geom2="torso"/>
+    <pair geom1="wall_north" geom2="head"/>
+    <pair geom1="wall_south" geom2="torso"/>
+    <pair geom1="wall_south" geom2="head"/>
+    <pair geom1="wall_east" geom2="torso"/>
+    <pair geom1="wall_east" geom2="head"/>
+    <pair geom1="wall_west" geom2="torso"/>
+    <pair geom1="wall_west" geom2="head"/>
+    <pair geom1="wall_inner_west" geom2="torso"/>
+    <pair geom1="wall_inner_west" geom2="head"/>
+    <pair geom1="wall_inner_south" geom2="torso"/>
+    <pair geom1="wall_inner_south" geom2="head"/>
+    <pair geom1="wall_inner_east" geom2="torso"/>
+    <pair geom1="wall_inner_east" geom2="head"/>
+    <pair geom1="floor" geom2="leg_1"/>
+    <pair geom1="wall_north" geom2="leg_1"/>
+    <pair geom1="wall_south" geom2="leg_1"/>
+    <pair geom1="wall_east" geom2="leg_1"/>
+    <pair geom1="wall_west" geom2="leg_1"/>
+    <pair geom1="wall_inner_west" geom2="leg_1"/>
+    <pair geom1="wall_inner_south" geom2="leg_1"/>
+    <pair geom1="wall_inner_east" geom2="leg_1"/>
+    <pair geom1="floor" geom2="thigh_1"/>
+    <pair geom1="wall_north" geom2="thigh_1"/>
+    <pair geom1="wall_south" geom2="thigh_1"/>
+    <pair geom1="wall_east" geom2="thigh_1"/>
+    <pair geom1="wall_west" geom2="thigh_1"/>
+    <pair geom1="wall_inner_west" geom2="thigh_1"/>
+    <pair geom1="wall_inner_south" geom2="thigh_1"/>
+    <pair geom1="wall_inner_east" geom2="thigh_1"/>
+    <pair geom1="floor" geom2="foot_1"/>
+    <pair geom1="wall_north" geom2="foot_1"/>
+    <pair geom1="wall_south" geom2="foot_1"/>
+    <pair geom1="wall_east" geom2="foot_1"/>
+    <pair geom1="wall_west" geom2="foot_1"/>
+    <pair geom1="wall_inner_west" geom2="foot_1"/>
+    <pair geom1="wall_inner_south" geom2="foot_1"/>
+    <pair geom1="wall_inner_east" geom2="foot_1"/>
+    <pair geom1="floor" geom2="leg_2"/>
+    <pair geom1="wall_north" geom2="leg_2"/>
+    <pair geom1="wall_south" geom2="leg_2"/>
+    <pair geom1="wall_east" geom2="leg_2"/>
+    <pair geom1="wall_west" geom2="leg_2"/>
+    <pair geom1="wall_inner_west" geom2="leg_2"/>
+    <pair geom1="wall_inner_south" geom2="leg_2"/>
+    <pair geom1="wall_inner_east" geom2="leg_2"/>
+    <pair geom1="floor" geom2="thigh_2"/>
+    <pair geom1="wall_north" geom2="thigh_2"/>
+    <pair geom1="wall_south" geom2="thigh_2"/>
+    <pair geom1="wall_east" geom2="thigh_2"/>
+    <pair geom1="wall_west" geom2="thigh_2"/>
+    <pair geom1="wall_inner_west" geom2="thigh_2"/>
+    <pair geom1="wall_inner_south" geom2="thigh_2"/>
+    <pair geom1="wall_inner_east" geom2="thigh_2"/>
+    <pair geom1="floor" geom2="foot_2"/>
+    <pair geom1="wall_north" geom2="foot_2"/>
+    <pair geom1="wall_south" geom2="foot_2"/>
+    <pair geom1="wall_east" geom2="foot_2"/>
+    <pair geom1="wall_west" geom2="foot_2"/>
+    <pair geom1="wall_inner_west" geom2="foot_2"/>
+    <pair geom1="wall_inner_south" geom2="foot_2"/>
+    <pair geom1="wall_inner_east" geom2="foot_2"/>
+    <pair geom1="floor" geom2="leg_3"/>
+    <pair geom1="wall_north" geom2="leg_3"/>
+    <pair geom1="wall_south" geom2="leg_3"/>
+    <pair geom1="wall_east" geom2="leg_3"/>
+    <pair geom1="wall_west" geom2="leg_3"/>
+    <pair geom1="wall_inner_west" geom2="leg_3"/>
+    <pair geom1="wall_inner_south" geom2="leg_3"/>
+    <pair geom1="wall_inner_east" geom2="leg_3"/>
+    <pair geom1="floor" geom2="thigh_3"/>
+    <pair geom1="wall_north" geom2="thigh_3"/>
+    <pair geom1="wall_south" geom2="thigh_3"/>
+    <pair geom1="wall_east" geom2="thigh_3"/>
+    <pair geom1="wall_west" geom2="thigh_3"/>
+    <pair geom1="wall_inner_west" geom2="thigh_3"/>
+    <pair geom1="wall_inner_south" geom2="thigh_3"/>
+    <pair geom1="wall_inner_east" geom2="thigh_3"/>
+    <pair geom1="floor" geom2="foot_3"/>
+    <pair geom1="wall_north" geom2="foot_3"/>
+    <pair geom1="wall_south" geom2="foot_3"/>
+    <pair geom1="wall_east" geom2="foot_3"/>
+    <pair geom1="wall_west" geom2="foot_3"/>
+    <pair geom1="wall_inner_west" geom2="foot_3"/>
+    <pair geom1="wall_inner_south" geom2="foot_3"/>
+    <pair geom1="wall_inner_east" geom2="foot_3"/>
+    <pair geom1="floor" geom2="leg_4"/>
+    <pair geom1="wall_north" geom2="leg_4"/>
+    <pair geom1="wall_south" geom2="leg_4"/>
+    <pair geom1="wall_east" geom2="leg_4"/>
+    <pair geom1="wall_west" geom2="leg_4"/>
+    <pair geom1="wall_inner_west" geom2="leg_4"/>
+    <pair geom1="wall_inner_south" geom2="leg_4"/>
+    <pair geom1="wall_inner_east" geom2="leg_4"/>
+    <pair geom1="floor" geom2="thigh_4"/>
+    <pair geom1="wall_north" geom2="thigh_4"/>
+    <pair geom1="wall_south" geom2="thigh_4"/>
+    <pair geom1="wall_east" geom2="thigh_4"/>
+    <pair geom1="wall_west" geom2="thigh_4"/>
+    <pair geom1="wall_inner_west" geom2="thigh_4"/>
+    <pair geom1="wall_inner_south" geom2="thigh_4"/>
+    <pair geom1="wall_inner_east" geom2="thigh_4"/>
+    <pair geom1="floor" geom2="foot_4"/>
+    <pair geom1="wall_north" geom2="foot_4"/>
+    <pair geom1="wall_south" geom2="foot_4"/>
+    <pair geom1="wall_east" geom2="foot_4"/>
+    <pair geom1="wall_west" geom2="foot_4"/>
+    <pair geom1="wall_inner_west" geom2="foot_4"/>
+    <pair geom1="wall_inner_south" geom2="foot_4"/>
+    <pair geom1="wall_inner_east" geom2="foot_4"/>
+  </contact>
 
   <!-- In the order of the controller's outputs. -->
   <actuator>
