@@ -1,10 +1,11 @@
 // Ant-maze throughput: the batched evaluator against a bare loop of mj_step
-// that replays the same controls on the same model, so the difference is
-// what the batching, the observations and the controller cost.
+// that replays the same controls, on the shipped model (the difference is
+// what the batching, the observations and the controller cost) or on the
+// original's geometry, every wall a box (what the border planes gain).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include <chrono>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -24,6 +25,11 @@ constexpr std::uint64_t kSeed = 1;
 
 std::shared_ptr<const AntModel> shipped_model() {
   static const auto model = std::make_shared<const AntModel>(default_model_path());
+  return model;
+}
+
+std::shared_ptr<const AntModel> box_walls_model() {
+  static const auto model = std::make_shared<const AntModel>(box_walls_model_path());
   return model;
 }
 
@@ -58,8 +64,8 @@ std::vector<std::vector<double>> recorded_controls(const GenomeMatrix& genomes, 
 // ctrl and 5 mj_step. Returns each episode's final torso x.
 class BareMjStepLoop {
  public:
-  BareMjStepLoop(const GenomeMatrix& genomes, int threads)
-      : threads_(threads), noise_(draw_reset_noise(kSeed)), controls_(recorded_controls(genomes, noise_)) {
+  BareMjStepLoop(const mjModel* model, const GenomeMatrix& genomes, int threads)
+      : model_(model), threads_(threads), noise_(draw_reset_noise(kSeed)), controls_(recorded_controls(genomes, noise_)) {
     for (int t = 0; t < threads; ++t) data_.push_back(mj_makeData(model_));
   }
   ~BareMjStepLoop() {
@@ -87,20 +93,23 @@ class BareMjStepLoop {
   }
 
  private:
-  const mjModel* model_ = shipped_model()->compiled();
+  const mjModel* model_;
   int threads_;
   ResetNoise noise_;
   std::vector<std::vector<double>> controls_;
   std::vector<mjData*> data_;
 };
 
-double seconds_of(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
+// CPU seconds of the whole process (all threads): on a loaded machine the
+// wall clock measures the other processes too.
+double cpu_seconds_of(const std::function<void()>& work) {
+  const std::clock_t start = std::clock();
   work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
 }
 
-// Arguments: batch size, threads. Each iteration runs the batch through the
+// Arguments: batch size, threads, the bare loop's model (0: the shipped one,
+// 1: the original's box walls). Each iteration runs the batch through the
 // evaluator, then the same episodes through the bare loop, so that both see
 // the same machine load; batched/bare is the evaluator's share of the bare
 // loop's speed (1 = no overhead).
@@ -111,26 +120,31 @@ void BM_AntmazeEpisodesVsBareMjStep(benchmark::State& state) {
   settings.threads = static_cast<int>(state.range(1));
   settings.seed = kSeed;
   AntmazeEvaluator evaluator(shipped_model(), settings);
-  BareMjStepLoop bare(genomes, settings.threads);
+  const mjModel* bare_model = (state.range(2) == 0 ? shipped_model() : box_walls_model())->compiled();
+  BareMjStepLoop bare(bare_model, genomes, settings.threads);
   Evaluations out;
   std::vector<double> bare_x;
   double batched_seconds = 0, bare_seconds = 0;
   for (auto _ : state) {
-    batched_seconds += seconds_of([&] { evaluator.evaluate(genomes, out); });
-    bare_seconds += seconds_of([&] { bare_x = bare.run(); });
+    batched_seconds += cpu_seconds_of([&] { evaluator.evaluate(genomes, out); });
+    bare_seconds += cpu_seconds_of([&] { bare_x = bare.run(); });
   }
+  // No ant reaches a wall in 300 steps, so both models give the same doubles.
   for (std::size_t i = 0; i < genomes.rows(); ++i)
     if (out.final_state[2 * i] != bare_x[i]) state.SkipWithError("the bare loop did not replay the episodes");
   const double control_steps = static_cast<double>(state.iterations() * genomes.rows() * kBenchSteps);
+  // Rates per CPU second.
   state.counters["batched_steps/s"] = control_steps / batched_seconds;
   state.counters["bare_steps/s"] = control_steps / bare_seconds;
   state.counters["batched/bare"] = bare_seconds / batched_seconds;
   state.counters["evaluations/s"] = control_steps / kEpisodeSteps / batched_seconds;  // of 3000 steps
 }
 BENCHMARK(BM_AntmazeEpisodesVsBareMjStep)
-    ->ArgNames({"batch", "threads"})
-    ->Args({4, 1})
-    ->Args({4, 2})
+    ->ArgNames({"batch", "threads", "bare_on_boxes"})
+    ->Args({4, 1, 0})
+    ->Args({4, 2, 0})
+    ->Args({4, 1, 1})
+    ->Args({4, 2, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
