@@ -18,7 +18,8 @@ class AntModel {
  public:
   // Compiles an MJCF file. Throws std::runtime_error, in one line naming the
   // file, if MuJoCo rejects it or if it is not the task's ant: 15 positions
-  // and 14 velocities (the torso's free joint first), 8 motors.
+  // and 14 velocities (the torso's free joint first), 8 motors. Puts its
+  // contact pairs, if any, in the broadphase's order (contact_pairs.hpp).
   explicit AntModel(const std::string& path);
 
   const mjModel* compiled() const { return model_.get(); }
