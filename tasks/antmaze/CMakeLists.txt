@@ -18,6 +18,7 @@ add_library(serene_task_antmaze STATIC
   ant_model.cpp
   ant_simulator.cpp
   antmaze_evaluator.cpp
+  contact_pairs.cpp
   mujoco_errors.cpp
   reset_noise.cpp
 )
@@ -25,7 +26,8 @@ target_link_libraries(serene_task_antmaze PUBLIC serene_engine mujoco::mujoco)
 # The model ships with the project (default_model_path(): installed, share/serene);
 # --model points elsewhere.
 target_compile_definitions(serene_task_antmaze PRIVATE
-  SERENE_ANTMAZE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze.xml")
+  SERENE_ANTMAZE_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze.xml"
+  SERENE_ANTMAZE_BOX_WALLS_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/assets/ant_maze_box_walls.xml")
 
 # The task as seen by the shared command line, for serene_antmaze and serene_campaign.
 add_library(serene_binding_antmaze STATIC antmaze_binding.cpp)
@@ -35,4 +37,4 @@ set_property(GLOBAL APPEND PROPERTY SERENE_TASK_BINDINGS serene_binding_antmaze)
 add_executable(serene_antmaze main.cpp)
 target_link_libraries(serene_antmaze PRIVATE serene_binding_antmaze)
 serene_install(serene_task_antmaze serene_binding_antmaze serene_antmaze)
-install(FILES assets/ant_maze.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/serene)
+install(FILES assets/ant_maze.xml assets/ant_maze_box_walls.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/serene)
