@@ -23,7 +23,7 @@ void BM_HardmazeEpisodes(benchmark::State& state) {
   const GenomeMatrix genomes = bench::random_genomes(state.range(0), kNetwork.genome_size());
   HardmazeSettings settings;
   settings.threads = static_cast<int>(state.range(1));
-  HardmazeEvaluator evaluator(shipped_map(), settings);
+  HardmazeEvaluator evaluator(shipped_map(), HardmazeTask{}, settings);
   Evaluations out;
   for (auto _ : state) evaluator.evaluate(genomes, out);
   state.counters["robot_steps/s"] = benchmark::Counter(
@@ -45,7 +45,7 @@ std::vector<Pose> visited_poses() {
   const GenomeMatrix genomes = bench::random_genomes(64, kNetwork.genome_size());
   const Controller controller(kNetwork);
   std::vector<double> scratch(controller.scratch_size());
-  MazeBatch robots(*shipped_map(), genomes.rows());
+  MazeBatch robots(*shipped_map(), MazeScene(HardmazeTask{}), genomes.rows());
   std::vector<Pose> poses;
   double observation[kObservationSize], actions[2];
   for (int step = 0; step < kEpisodeSteps; ++step)

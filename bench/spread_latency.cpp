@@ -35,7 +35,7 @@ std::unique_ptr<BatchEvaluator> make_evaluator(const std::string& task, int thre
     if (episode_steps > 0) settings.episode_steps = episode_steps;
     auto map = std::make_shared<const hardmaze::MazeMap>(hardmaze::read_pbm(hardmaze::default_map_path()),
                                                          hardmaze::kWorldSize);
-    return std::make_unique<hardmaze::HardmazeEvaluator>(map, settings);
+    return std::make_unique<hardmaze::HardmazeEvaluator>(map, hardmaze::HardmazeTask{}, settings);
   }
 #ifdef SERENE_BENCH_ANTMAZE
   if (task == "antmaze") {

@@ -14,6 +14,7 @@ add_library(serene_experiment STATIC
   run_files.cpp
   run_metrics.cpp
   task_binary.cpp
+  task_file_option.cpp
 )
 target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 # One run over several MPI ranks (SERENE_WITH_MPI); without MPI the world is

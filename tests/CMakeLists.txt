@@ -16,9 +16,11 @@ target_compile_definitions(serene_tests PRIVATE
   SERENE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SERENE_REDARM_BINARY="$<TARGET_FILE:serene_redarm>"
   SERENE_HARDMAZE_BINARY="$<TARGET_FILE:serene_hardmaze>"
+  SERENE_CURLING_BINARY="$<TARGET_FILE:serene_curling>"
   SERENE_CAMPAIGN_BINARY="$<TARGET_FILE:serene_campaign>"
-  SERENE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
-add_dependencies(serene_tests serene_redarm serene_hardmaze serene_campaign)
+  SERENE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+  SERENE_HARDMAZE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/tasks/hardmaze/examples")
+add_dependencies(serene_tests serene_redarm serene_hardmaze serene_curling serene_campaign)
 if(MPI_CXX_FOUND)
   target_compile_definitions(serene_tests PRIVATE SERENE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()

@@ -23,11 +23,7 @@ class HardmazeBinary : public serene::testing::TaskBinaryTest {
 TEST_F(HardmazeBinary, ReplayWritesTheFinalWorldPose) {
   const auto golden = serene::testing::read_golden("hardmaze_golden.csv");
   const GenomeMatrix genomes = golden.genomes();
-  std::ostringstream text;  // no header row this time
-  for (std::size_t r = 0; r < genomes.rows(); ++r)
-    for (std::size_t g = 0; g < genomes.genome_size(); ++g)
-      text << format_exact(genomes.row(r)[g]) << (g + 1 < genomes.genome_size() ? ',' : '\n');
-  const auto input = write_file("genomes.csv", text.str());
+  const auto input = write_file("genomes.csv", serene::testing::genome_rows_text(genomes));  // no header row
   const auto output = dir_ / "replay.csv";
   const auto result = run("--eval " + input.string() + " --threads 2 --out " + output.string());
   ASSERT_EQ(result.exit_code, 0) << result.err;

@@ -28,7 +28,7 @@ TEST(HardmazeGolden, TrajectoriesAndSensorsStepByStep) {
   const GenomeMatrix genomes = golden.genomes();
   const Controller controller(kNetwork);
   std::vector<double> scratch(controller.scratch_size());
-  MazeBatch robots(*golden_map(), 4);
+  MazeBatch robots(*golden_map(), MazeScene(HardmazeTask{}), 4);
   double observation[kObservationSize], actions[2];
   std::vector<int> steps_done(4, 0);
   for (std::size_t row = 0; row < trajectory.rows.size(); ++row) {
@@ -58,7 +58,7 @@ TEST(HardmazeGolden, FinalPosesAndRewardsOfAll32Genomes) {
   // moves 325 of 400 final poses (by up to 131 units). Matching libfastsim's
   // float semantics leaves no room for a tolerance.
   const auto golden = read_golden("hardmaze_golden.csv");
-  HardmazeEvaluator evaluator(golden_map(), HardmazeSettings{});
+  HardmazeEvaluator evaluator(golden_map(), HardmazeTask{}, HardmazeSettings{});
   Evaluations out;
   evaluator.evaluate(golden.genomes(), out);
   ASSERT_EQ(out.size(), golden.rows.size());
@@ -81,12 +81,12 @@ TEST(HardmazeEvaluator, OneAndTwoThreadsAreBitIdentical) {
         HardmazeSettings settings;
         settings.episode_steps = 400;
         settings.threads = threads;
-        return std::make_unique<HardmazeEvaluator>(golden_map(), settings);
+        return std::make_unique<HardmazeEvaluator>(golden_map(), HardmazeTask{}, settings);
       });
 }
 
 TEST(HardmazeEvaluator, StartsWithTheZeroMoveReading) {
-  MazeBatch robots(*golden_map(), 1);
+  MazeBatch robots(*golden_map(), MazeScene(HardmazeTask{}), 1);
   double observation[kObservationSize];
   robots.observe(0, observation);
   EXPECT_EQ(std::vector<double>(observation, observation + kObservationSize),

@@ -1,6 +1,7 @@
 #include "tasks/curling/curling_binding.hpp"
 
 #include "algorithms/bindings/named_option.hpp"
+#include "experiment/task_file_option.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
 
 namespace serene {
@@ -9,6 +10,7 @@ namespace {
 
 struct CurlingFlags {
   curling::Backend backend = curling::Backend::soa;
+  RewardAreaTaskFile task_file{"", curling::kRewardAreas, curling::kBdLower, curling::kBdUpper};
 };
 
 // The four walls as [x_min, y_min, x_max, y_max] in the table frame (BD
@@ -30,20 +32,26 @@ TaskBinding curling_binding() {
   task.add_options = [](CLI::App& app, PluginSettings& own) {
     add_named_option(app, "--backend", own.get<CurlingFlags>().backend, curling::kBackends,
                      "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)");
+    add_reward_area_task_file(app, own.get<CurlingFlags>().task_file);
   };
   task.describe = [](const PluginSettings& own) {
-    return nlohmann::json{{"backend", name_of(curling::kBackends, own.value<CurlingFlags>().backend)},
-                          {"reward_areas", reward_areas_json(curling::kRewardAreas)},
-                          {"walls", walls_json()}};
+    const CurlingFlags flags = own.value<CurlingFlags>();
+    nlohmann::json settings{{"backend", name_of(curling::kBackends, flags.backend)},
+                            {"reward_areas", reward_areas_json(flags.task_file.areas)},
+                            {"walls", walls_json()}};
+    describe_task_file(flags.task_file, settings);
+    return settings;
   };
   task.read = [](const nlohmann::json& settings, PluginSettings& own) {
     own.get<CurlingFlags>().backend = value_named(curling::kBackends, settings.at("backend"), "backend");
+    read_task_file_record(settings, own.get<CurlingFlags>().task_file);
   };
   task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     curling::CurlingSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
     settings.backend = own.value<CurlingFlags>().backend;
+    settings.reward_areas = own.value<CurlingFlags>().task_file.areas;
     return std::unique_ptr<BatchEvaluator>(new curling::CurlingEvaluator(settings));
   };
   return task;

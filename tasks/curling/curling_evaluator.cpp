@@ -38,11 +38,12 @@ const NamedValues<Backend> kBackends = {{"soa", Backend::soa}, {"box2d", Backend
 
 CurlingEvaluator::CurlingEvaluator(const CurlingSettings& settings)
     : backend_(settings.backend),
+      reward_areas_(settings.reward_areas),
       soa_(kNetwork, {"curling", settings.episode_steps, settings.threads, kSoaSliceSize},
            [](std::size_t count) { return std::make_unique<SoaTables>(count); }),
       box2d_(kNetwork, {"curling", settings.episode_steps, settings.threads, kBox2dSliceSize},
              [](std::size_t count) { return std::make_unique<Box2dSlice>(count); }),
-      problem_(soa_.problem(kBdLower, kBdUpper, static_cast<int>(kRewardAreas.size()))) {}
+      problem_(soa_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 
 CurlingEvaluator::~CurlingEvaluator() = default;
 
@@ -59,7 +60,7 @@ void CurlingEvaluator::run(EpisodeRunner<Tables>& runner, const GenomeMatrix& ge
     double observation[kObservationSize];
     tables.observe(k, observation);
     runner.check_finite("simulation state", row, observation, kObservationSize);
-    out.record(row, observation[0], observation[1], score_point(kRewardAreas, observation[0], observation[1]));
+    out.record(row, observation[0], observation[1], score_point(reward_areas_, observation[0], observation[1]));
   });
 }
 

@@ -22,6 +22,7 @@ struct CurlingSettings {
   int episode_steps = kEpisodeSteps;
   Backend backend = Backend::soa;
   int threads = 1;
+  std::vector<RewardArea> reward_areas = kRewardAreas;  // a task file may move them
 };
 
 class CurlingEvaluator : public BatchEvaluator {
@@ -38,6 +39,7 @@ class CurlingEvaluator : public BatchEvaluator {
   void run(EpisodeRunner<Tables>& runner, const GenomeMatrix& genomes, Evaluations& out);
 
   Backend backend_;
+  std::vector<RewardArea> reward_areas_;
   // One runner per backend, only the chosen one used; each keeps its tables
   // from batch to batch.
   EpisodeRunner<SoaTables> soa_;

@@ -1,5 +1,6 @@
 add_library(serene_task_hardmaze STATIC
   hardmaze_evaluator.cpp
+  hardmaze_task.cpp
   maze_batch.cpp
   maze_map.cpp
   maze_map_file.cpp

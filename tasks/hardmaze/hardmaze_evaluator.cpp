@@ -12,18 +12,22 @@ namespace {
 constexpr std::size_t kSliceSize = 8;
 }  // namespace
 
-HardmazeEvaluator::HardmazeEvaluator(std::shared_ptr<const MazeMap> map, const HardmazeSettings& settings)
-    : runner_(kNetwork, {"hardmaze", settings.episode_steps, settings.threads, kSliceSize},
-              [map = std::move(map)](std::size_t count) { return std::make_unique<MazeBatch>(*map, count); }),
-      problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(kRewardAreas.size()))) {}
+HardmazeEvaluator::HardmazeEvaluator(std::shared_ptr<const MazeMap> map, const HardmazeTask& task,
+                                     const HardmazeSettings& settings)
+    : world_size_(static_cast<float>(task.world_size)),
+      reward_areas_(task.reward_areas),
+      runner_(task.network(), {"hardmaze", settings.episode_steps, settings.threads, kSliceSize},
+              [map = std::move(map), scene = MazeScene(task)](std::size_t count) {
+                return std::make_unique<MazeBatch>(*map, scene, count);
+              }),
+      problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 
 void HardmazeEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
   runner_.run(genomes, final_state_columns().size(), out, [&](const MazeBatch& robots, std::size_t k, std::size_t row) {
     const Pose pose = robots.pose(k);
     const double state[] = {pose.x, pose.y, pose.theta};
     runner_.check_finite("pose", row, state, std::size(state));
-    const double world = kWorldSize;
-    out.record(row, state[0] / world, state[1] / world, score_point(kRewardAreas, state[0], state[1]));
+    out.record(row, state[0] / world_size_, state[1] / world_size_, score_point(reward_areas_, state[0], state[1]));
     std::copy(std::begin(state), std::end(state), out.state(row));
   });
 }

@@ -7,6 +7,7 @@
 #include "engine/episode_runner.hpp"
 #include "engine/evaluation.hpp"
 #include "tasks/hardmaze/hardmaze_spec.hpp"
+#include "tasks/hardmaze/hardmaze_task.hpp"
 #include "tasks/hardmaze/maze_batch.hpp"
 #include "tasks/hardmaze/maze_map.hpp"
 
@@ -19,7 +20,8 @@ struct HardmazeSettings {
 
 class HardmazeEvaluator : public BatchEvaluator {
  public:
-  HardmazeEvaluator(std::shared_ptr<const MazeMap> map, const HardmazeSettings& settings);
+  // `map` must be the task's (read_maze_map(path, task)).
+  HardmazeEvaluator(std::shared_ptr<const MazeMap> map, const HardmazeTask& task, const HardmazeSettings& settings);
 
   const ProblemInfo& problem() const override { return problem_; }
   // The final world pose (y down, theta in (-pi, pi]).
@@ -27,6 +29,8 @@ class HardmazeEvaluator : public BatchEvaluator {
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override;
 
  private:
+  double world_size_;
+  std::vector<RewardArea> reward_areas_;
   EpisodeRunner<MazeBatch> runner_;  // its batches share the map
   ProblemInfo problem_;
 };

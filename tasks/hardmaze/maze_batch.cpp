@@ -4,35 +4,44 @@
 
 namespace serene::hardmaze {
 
-MazeBatch::MazeBatch(const MazeMap& map, std::size_t count)
+MazeScene::MazeScene(const HardmazeTask& task)
+    : start{static_cast<float>(task.start_x), static_cast<float>(task.start_y),
+            degrees_to_radians(task.start_theta_degrees)},
+      laser_range(static_cast<float>(task.laser_range)) {
+  for (double angle : task.laser_angles_degrees) laser_angles.push_back(degrees_to_radians(angle));
+}
+
+MazeBatch::MazeBatch(const MazeMap& map, const MazeScene& scene, std::size_t count)
     : map_(map),
+      scene_(scene),
+      lasers_(scene.laser_angles.size()),
       x_(count),
       y_(count),
       theta_(count),
+      laser_(lasers_ * count),
       left_bumper_(count),
       right_bumper_(count),
       collided_(count) {
-  for (auto& laser : laser_) laser.resize(count);
   reset();
 }
 
 void MazeBatch::reset() {
   std::fill(collided_.begin(), collided_.end(), 0);
   for (std::size_t i = 0; i < size(); ++i) {
-    x_[i] = kStartX;
-    y_[i] = kStartY;
-    theta_[i] = kStartTheta;
+    x_[i] = scene_.start.x;
+    y_[i] = scene_.start.y;
+    theta_[i] = scene_.start.theta;
     move(i, 0.0f, 0.0f);
   }
 }
 
 void MazeBatch::observe(std::size_t i, double* observation) const {
-  for (int k = 0; k < kLasers; ++k) {
-    const float distance = laser_[k][i];
-    observation[k] = distance < 0 ? kLaserRange : std::clamp(distance, 0.0f, kLaserRange);
-  }
-  observation[kLasers] = left_bumper_[i];
-  observation[kLasers + 1] = right_bumper_[i];
+  const float* lasers = &laser_[i * lasers_];
+  const float range = scene_.laser_range;
+  for (std::size_t k = 0; k < lasers_; ++k)
+    observation[k] = lasers[k] < 0 ? range : std::clamp(lasers[k], 0.0f, range);
+  observation[lasers_] = left_bumper_[i];
+  observation[lasers_ + 1] = right_bumper_[i];
 }
 
 void MazeBatch::step(std::size_t i, const double* actions) {
@@ -49,7 +58,11 @@ void MazeBatch::move(std::size_t i, float d_left, float d_right) {
   left_bumper_[i] = contact.left_bumper;
   right_bumper_[i] = contact.right_bumper;
   collided_[i] |= contact.collided;
-  for (int k = 0; k < kLasers; ++k) laser_[k][i] = laser_distance(map_, pose.x, pose.y, pose.theta, kLaserAngles[k]);
+  // Locals: the calls below could otherwise change them, as far as the compiler knows.
+  const float* angles = scene_.laser_angles.data();
+  const float range = scene_.laser_range;
+  float* lasers = &laser_[i * lasers_];
+  for (std::size_t k = 0, n = lasers_; k < n; ++k) lasers[k] = laser_distance(map_, pose.x, pose.y, pose.theta, angles[k], range);
 }
 
 }  // namespace serene::hardmaze

@@ -191,10 +191,10 @@ bool first_wall_on_line(const MazeMap& map, int x1, int y1, int x2, int y2, int&
   return false;
 }
 
-float laser_distance(const MazeMap& map, float x, float y, float theta, float angle) {
+float laser_distance(const MazeMap& map, float x, float y, float theta, float angle, float range) {
   const float direction = angle + theta;
-  const float end_x = std::cos(direction) * kLaserRange + x;
-  const float end_y = std::sin(direction) * kLaserRange + y;
+  const float end_x = std::cos(direction) * range + x;
+  const float end_y = std::sin(direction) * range + y;
   int hit_x = 0, hit_y = 0;
   if (!first_wall_on_line(map, map.to_pixel(x), map.to_pixel(y), map.to_pixel(end_x), map.to_pixel(end_y),
                           hit_x, hit_y))

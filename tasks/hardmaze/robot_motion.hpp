@@ -29,8 +29,8 @@ struct Contact {
 Contact check_collision(const MazeMap& map, float x, float y, float theta);
 
 // Distance from (x, y) to the first wall pixel along a laser at `angle` from
-// the heading, or -1 if the ray of kLaserRange meets none.
-float laser_distance(const MazeMap& map, float x, float y, float theta, float angle);
+// the heading, or -1 if the ray of `range` meets none.
+float laser_distance(const MazeMap& map, float x, float y, float theta, float angle, float range = kLaserRange);
 
 // Supercover Bresenham walk in pixel space from (x1, y1) to (x2, y2) with
 // libfastsim's extra side pixels: true and the pixel reached at the first

@@ -17,16 +17,17 @@ const NamedValues<RewardMode> kRewardModes = {{"final", RewardMode::final}, {"st
 
 RedarmEvaluator::RedarmEvaluator(const RedarmSettings& settings)
     : reward_mode_(settings.reward_mode),
+      reward_areas_(settings.reward_areas),
       runner_(kNetwork, {"redarm", settings.episode_steps, settings.threads, kSliceSize},
               [](std::size_t count) { return std::make_unique<ArmBatch>(count); }),
-      problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(kRewardAreas.size()))) {}
+      problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 
 void RedarmEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
   runner_.run(genomes, final_state_columns().size(), out, [&](const ArmBatch& arms, std::size_t k, std::size_t row) {
     const double end[] = {arms.end_x(k), arms.end_y(k)};
     runner_.check_finite("end effector", row, end, std::size(end));
     const bool rewardable = reward_mode_ == RewardMode::final || !arms.running(k);
-    out.record(row, end[0], end[1], rewardable ? score_point(kRewardAreas, end[0], end[1]) : RewardOutcome{0.0, -1});
+    out.record(row, end[0], end[1], rewardable ? score_point(reward_areas_, end[0], end[1]) : RewardOutcome{0.0, -1});
     out.state(row)[0] = arms.stop_step(k);
   });
 }

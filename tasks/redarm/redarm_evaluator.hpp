@@ -21,6 +21,7 @@ struct RedarmSettings {
   int episode_steps = kEpisodeSteps;
   RewardMode reward_mode = RewardMode::final;
   int threads = 1;
+  std::vector<RewardArea> reward_areas = kRewardAreas;  // a task file may move them
 };
 
 class RedarmEvaluator : public BatchEvaluator {
@@ -33,6 +34,7 @@ class RedarmEvaluator : public BatchEvaluator {
 
  private:
   RewardMode reward_mode_;
+  std::vector<RewardArea> reward_areas_;
   EpisodeRunner<ArmBatch> runner_;
   ProblemInfo problem_;
 };

@@ -1,5 +1,6 @@
 #include "support/golden_csv.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 #include "experiment/csv.hpp"
@@ -44,6 +45,14 @@ GoldenTable read_golden(const std::string& file_name) {
     table.rows.back().resize(table.header.size());  // a trailing empty field
   }
   return table;
+}
+
+std::string genome_rows_text(const GenomeMatrix& genomes) {
+  std::ostringstream text;
+  for (std::size_t r = 0; r < genomes.rows(); ++r)
+    for (std::size_t g = 0; g < genomes.genome_size(); ++g)
+      text << format_exact(genomes.row(r)[g]) << (g + 1 < genomes.genome_size() ? ',' : '\n');
+  return text.str();
 }
 
 }  // namespace serene::testing

@@ -21,4 +21,7 @@ struct GoldenTable {
 
 GoldenTable read_golden(const std::string& file_name);  // from tests/data
 
+// A genome file's text for `genomes`: one exact row each, no header.
+std::string genome_rows_text(const GenomeMatrix& genomes);
+
 }  // namespace serene::testing
