@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
@@ -184,9 +185,12 @@ void check_record_fields(const json& record, const TaskBinding& task) {
   shape.erase("problem");
   const json leaves = shape.flatten();
   for (const auto& leaf : leaves.items()) {
-    const std::string& pointer = leaf.key();
-    const json::json_pointer field(pointer);
-    const std::string name = pointer.substr(1);
+    // A list's length is the run's own (a task file's reward areas): the list
+    // must be there, its items are the task's or algorithm's to check.
+    json::json_pointer field;
+    std::istringstream tokens(leaf.key().substr(1));  // our keys hold no '/' or '~' to unescape
+    for (std::string token; std::getline(tokens, token, '/') && !shape.at(field).is_array();) field /= token;
+    const std::string name = field.to_string().substr(1);
     if (!record.contains(field)) throw std::invalid_argument(name + " is missing");
     const json& value = record.at(field);
     if (!fits(value, shape.at(field)))

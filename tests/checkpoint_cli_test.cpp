@@ -342,7 +342,7 @@ TEST_F(RedarmCheckpoints, RefusesMalformedSettingsNamingTheField) {
   refused_with(malformed + "algorithm_settings/sigma is missing", with_settings(changed));
   changed = settings;
   changed["task_settings"] = nlohmann::json::array();
-  refused_with(malformed + "task_settings/reward_areas/0/0 is missing", with_settings(changed));
+  refused_with(malformed + "task_settings/reward_areas is missing", with_settings(changed));
   changed = settings;
   changed["algorithm"] = 3;
   refused_with(malformed + "algorithm must be a string (got 3)", with_settings(changed));

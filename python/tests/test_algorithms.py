@@ -236,7 +236,9 @@ def test_ctrl_c_interrupts_and_the_run_goes_on_unchanged():
             return serene.Evaluations(np.tanh(g[:, :2]), np.zeros(len(g)), np.full(len(g), -1))
         reference = algorithms.NoveltySearch(problem, seed=9, budget=4000, pop_size=200).run(evaluate)
         search = algorithms.NoveltySearch(problem, seed=9, budget=4000, pop_size=200)
+        go = threading.Event()  # set inside the try: no signal lands before it
         def press_ctrl_c():
+            go.wait()
             for _ in range(20):
                 threading.Event().wait(0.003)
                 os.kill(os.getpid(), signal.SIGINT)
@@ -245,6 +247,7 @@ def test_ctrl_c_interrupts_and_the_run_goes_on_unchanged():
         presser.start()
         while True:
             try:
+                go.set()
                 search.run(evaluate)
                 if not presser.is_alive():
                     break
