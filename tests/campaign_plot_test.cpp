@@ -17,6 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using serene::testing::Result;
 using serene::testing::slurp;
+using serene::testing::split;
 
 const std::string kPython = "/usr/bin/python3";
 
@@ -34,13 +35,6 @@ class CampaignPlot : public serene::testing::TaskBinaryTest {
     return campaign;
   }
 };
-
-std::vector<std::string> split(const std::string& line, char separator) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  for (std::string cell; std::getline(stream, cell, separator);) cells.push_back(cell);
-  return cells;
-}
 
 TEST_F(CampaignPlot, TinyCampaignGetsItsFiguresAndSummary) {
   if (std::system((kPython + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) != 0)

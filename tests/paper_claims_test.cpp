@@ -18,15 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 using serene::testing::Result;
 using serene::testing::slurp;
+using serene::testing::split;
 
 const std::string kPython = "/usr/bin/python3";
-
-std::vector<std::string> split(const std::string& line, char separator) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  for (std::string cell; std::getline(stream, cell, separator);) cells.push_back(cell);
-  return cells;
-}
 
 // U of xs against ys: pairs with x > y, ties counting one half.
 double u_statistic(const std::vector<double>& xs, const std::vector<double>& ys) {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace serene::testing {
 
@@ -29,6 +30,14 @@ inline std::string slurp(const fs::path& path) {
 }
 
 inline std::string csv_header(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// The pieces of `line` between separators (a CSV row's cells, a file's lines).
+inline std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> cells;
+  std::stringstream stream(line);
+  for (std::string cell; std::getline(stream, cell, separator);) cells.push_back(cell);
+  return cells;
+}
 
 // How many times `what` occurs in `text` (overlaps counted).
 inline std::size_t occurrences(const std::string& text, const std::string& what) {
