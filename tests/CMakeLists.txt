@@ -33,9 +33,11 @@ endif()
 include(GoogleTest)
 if(SERENE_SANITIZE)
   # The sanitizer job's subset (scripts/test-sanitize.sh), label "sanitize":
-  # every test but the slowest ant replay, whose code the others run too, and
-  # the plots, which test Python scripts.
-  set(SERENE_SANITIZE_TESTS "*:-AntmazeGoldenSlow.*:CampaignPlot.*" CACHE STRING
+  # every test but the slowest ant replay, whose code the others run too, the
+  # plots, which test Python scripts, and the runs under mpirun: Open MPI's
+  # plug-ins leak at exit from modules LeakSanitizer cannot name, so no
+  # suppression matches them (the normal suite runs those tests).
+  set(SERENE_SANITIZE_TESTS "*:-AntmazeGoldenSlow.*:CampaignPlot.*:SpreadRun.*:CampaignOverRanks.*" CACHE STRING
       "GoogleTest filter of the tests a sanitizer build runs")
   gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SERENE_SANITIZE_TESTS}"
                        PROPERTIES LABELS sanitize)
