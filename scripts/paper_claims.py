@@ -309,11 +309,16 @@ def variant_markdown(default, variants):
     return "\n".join(lines) + "\n"
 
 
-def read_or_exit(folder):
+def read_or_exit(folder, whole=False):
+    """A campaign's grid and complete runs; with `whole`, no runs at all unless every run is
+    complete (a variant compared on fewer seeds than the defaults would mislead)."""
     try:
         grid, runs, missing = read_campaign(folder)
     except (OSError, ValueError, KeyError) as error:
         sys.exit("paper_claims.py: error: cannot read campaign %s: %s" % (folder, error))
+    if whole and missing:
+        print("paper_claims.py: %d runs not complete, campaign left out: %s" % (len(missing), folder), file=sys.stderr)
+        return grid, {}
     for path in missing:
         print("paper_claims.py: not complete, left out: %s" % path, file=sys.stderr)
     return grid, runs
@@ -331,7 +336,7 @@ def main():
         for name in sorted(os.listdir(args.variants)):
             if os.path.exists(os.path.join(args.variants, name, "campaign.json")):
                 campaigns["%s/%s" % (os.path.basename(os.path.normpath(args.variants)), name)] = read_or_exit(
-                    os.path.join(args.variants, name))
+                    os.path.join(args.variants, name), whole=True)
     rows = [run_row(name, run) for name, (_, runs) in campaigns.items() for group in runs.values() for run in group]
     if not rows:
         sys.exit("paper_claims.py: error: no complete run in %s" % args.campaign)
