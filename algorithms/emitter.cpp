@@ -123,15 +123,36 @@ void Emitter::pick(double ancestor_novelty) {
 
 void Emitter::step(Random& random, EvaluationBudget& budget, PolicySet& reward_archive,
                    const std::function<double(const double* bd)>& novelty) {
-  expect(EmitterStage::running, "step");
   if (budget.exhausted()) throw std::logic_error("an emitter step with no budget left");
+  draw_children(random, budget.remaining());
+  budget.evaluate(offspring_);
+  absorb_offspring(random, reward_archive, novelty);
+}
+
+std::size_t Emitter::draw_children(Random& random, long limit) {
+  expect(EmitterStage::running, "step");
   const std::size_t count =
-      std::min<long>(static_cast<long>(population_.size()) * settings_.offspring_per_member, budget.remaining());
+      std::min<long>(static_cast<long>(population_.size()) * settings_.offspring_per_member, limit);
   mutate_parents(random, population_.genomes, settings_.offspring_per_member, count, record_.sigma,
                  offspring_.genomes);
-  budget.evaluate(offspring_);
+  return count;
+}
+
+void Emitter::absorb_children(Random& random, const PolicySet& batch, std::size_t first, PolicySet& reward_archive,
+                              const std::function<double(const double* bd)>& novelty) {
+  const std::size_t count = offspring_.genomes.rows();
+  if (count == 0 || first + count > batch.size())
+    throw std::logic_error("emitter " + std::to_string(record_.id) + " has no evaluated children to absorb");
+  PolicySet children(batch.genome_size());
+  for (std::size_t c = 0; c < count; ++c) children.append(batch, first + c);
+  offspring_ = std::move(children);
+  absorb_offspring(random, reward_archive, novelty);
+}
+
+void Emitter::absorb_offspring(Random& random, PolicySet& reward_archive,
+                               const std::function<double(const double* bd)>& novelty) {
   archive_rewarded(offspring_, reward_archive);
-  for (std::size_t c = 0; c < count; ++c)
+  for (std::size_t c = 0; c < offspring_.size(); ++c)
     if (novelty(offspring_.bd(c)) > record_.ancestor_novelty) offer_novelty_candidate(random, offspring_, c);
   select_survivors();
 }

@@ -85,6 +85,14 @@ class Emitter {
   // candidates for the novelty archive.
   void step(Random& random, EvaluationBudget& budget, PolicySet& reward_archive,
             const std::function<double(const double* bd)>& novelty);
+  // The same generation in two halves, so that several emitters' children
+  // can share one batch (--parallel-emitters). First the children, at most
+  // `limit` of them, into offspring()'s genomes; returns how many.
+  std::size_t draw_children(Random& random, long limit);
+  // Then, with `batch` holding them evaluated from row `first` on, the rest
+  // of step().
+  void absorb_children(Random& random, const PolicySet& batch, std::size_t first, PolicySet& reward_archive,
+                       const std::function<double(const double* bd)>& novelty);
   bool stagnated() const;
   // running -> terminated; returns the N_Q novelty candidates for the
   // novelty archive (all of them if fewer).
@@ -105,6 +113,9 @@ class Emitter {
 
  private:
   void expect(EmitterStage stage, const char* action) const;
+  // What a generation does once offspring_ is evaluated.
+  void absorb_offspring(Random& random, PolicySet& reward_archive,
+                        const std::function<double(const double* bd)>& novelty);
   // Survivor selection after the children are evaluated, and the generation's records.
   void select_survivors();
   void record_generation(const PolicySet& evaluated);

@@ -41,6 +41,7 @@ Serene::Serene(const AlgorithmSettings& settings, const SereneSettings& serene, 
       reward_archive_(genome_size) {
   if (serene.chunk < 3) throw std::invalid_argument("SERENE needs a chunk of at least 3 evaluations");
   if (serene.emitter_population < 1) throw std::invalid_argument("SERENE needs an emitter population of at least 1");
+  if (serene.parallel_emitters < 1) throw std::invalid_argument("SERENE needs at least 1 emitter running at a time");
   if (serene.bootstrap_generations < 2) throw std::invalid_argument("SERENE needs at least 2 bootstrap generations");
   if (emitter_settings_.stagnation_window < 2 * kStagnationEnds)
     throw std::invalid_argument("SERENE needs a stagnation window of at least 40 generations");
@@ -150,40 +151,79 @@ long Serene::run_emitters(EvaluationBudget& budget, long share) {
   const std::function<double(const double*)> novelty = [&](const double* bd) {
     return drop_nearest ? reference.of_point_dropping_nearest(bd) : reference.of_point(bd);
   };
-  Random& random = ns_.random();
-  while (budget.used() - start < share && !budget.exhausted() && !emitters_.empty()) {
-    const std::size_t picked = pick_emitter();
-    Emitter& emitter = emitters_[picked];
-    emitter.pick(reference.of_member(reward_offset + emitter.ancestor_row()));
-    for (;;) {
-      emitter.step(random, budget, reward_archive_, novelty);
-      if (emitter.stagnated()) {
-        const PolicySet& samples = emitter.terminate();
-        for (std::size_t s = 0; s < samples.size(); ++s) ns_.add_to_archive(samples, s);
-        finish_emitter(picked);
-        break;
-      }
-      if (budget.used() - start >= share || budget.exhausted()) {
-        emitter.pause();
-        break;
-      }
+  // Up to N emitters run side by side, picked one after another; a slot
+  // that frees up is filled before the next round (N = 1: the paper's schedule).
+  std::vector<long> running;
+  while (budget.used() - start < share && !budget.exhausted()) {
+    while (running.size() < serene_.parallel_emitters && running.size() < emitters_.size()) {
+      Emitter& emitter = emitters_[pick_emitter()];
+      emitter.pick(reference.of_member(reward_offset + emitter.ancestor_row()));
+      running.push_back(emitter.id());
     }
+    if (running.empty()) break;
+    emitter_round(budget, running, novelty);
   }
+  for (long id : running) emitters_[emitter_index(id)].pause();
   phases_.push_back({SerenePhase::emitter, start, budget.used() - start});
   return budget.used() - start;
 }
 
+void Serene::emitter_round(EvaluationBudget& budget, std::vector<long>& running,
+                           const std::function<double(const double* bd)>& novelty) {
+  Random& random = ns_.random();
+  // What the budget cannot hold is cut from the last emitters picked; one
+  // left with no children sits the round out.
+  PolicySet batch(ns_.population().genome_size());
+  for (long id : running) {
+    Emitter& emitter = emitters_[emitter_index(id)];
+    const long room = budget.remaining() - static_cast<long>(batch.genomes.rows());
+    const std::size_t drawn = emitter.draw_children(random, room);
+    for (std::size_t c = 0; c < drawn; ++c) batch.genomes.append_row(emitter.offspring().genomes.row(c));
+  }
+  budget.evaluate(batch);
+  std::vector<long> still_running;
+  std::size_t first = 0;
+  for (long id : running) {
+    const std::size_t index = emitter_index(id);
+    Emitter& emitter = emitters_[index];
+    const std::size_t children = emitter.offspring().genomes.rows();
+    if (children > 0) {
+      emitter.absorb_children(random, batch, first, reward_archive_, novelty);
+      first += children;
+    }
+    if (children > 0 && emitter.stagnated()) {
+      const PolicySet& samples = emitter.terminate();
+      for (std::size_t s = 0; s < samples.size(); ++s) ns_.add_to_archive(samples, s);
+      finish_emitter(index);
+    } else {
+      still_running.push_back(id);
+    }
+  }
+  running = std::move(still_running);
+}
+
 std::size_t Serene::pick_emitter() {
-  // The buffer's first Pareto front on (novelty of the ancestor w.r.t. the
-  // reward archive as it is now, improvement); one of it, uniformly.
+  // The first Pareto front of the buffered emitters on (novelty of the
+  // ancestor w.r.t. the reward archive as it is now, improvement); one of
+  // it, uniformly.
   const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), reward_archive_.bd_dims(),
                                 settings_.novelty_k);
+  std::vector<std::size_t> buffered;
   std::vector<std::array<double, 2>> points;
-  points.reserve(emitters_.size());
-  for (const Emitter& emitter : emitters_)
-    points.push_back({rewarded.of_member(emitter.ancestor_row()), emitter.improvement()});
+  for (std::size_t e = 0; e < emitters_.size(); ++e)
+    if (emitters_[e].stage() == EmitterStage::buffered) {
+      buffered.push_back(e);
+      points.push_back({rewarded.of_member(emitters_[e].ancestor_row()), emitters_[e].improvement()});
+    }
   const std::vector<std::size_t> front = first_pareto_front(points);
-  return front[ns_.random().below(front.size())];
+  return buffered[front[ns_.random().below(front.size())]];
+}
+
+std::size_t Serene::emitter_index(long id) const {
+  const auto found =
+      std::find_if(emitters_.begin(), emitters_.end(), [id](const Emitter& emitter) { return emitter.id() == id; });
+  if (found == emitters_.end()) throw std::logic_error("no emitter " + std::to_string(id) + " in the buffer");
+  return static_cast<std::size_t>(found - emitters_.begin());
 }
 
 void Serene::finish_emitter(std::size_t index) {

@@ -4,6 +4,7 @@
 // NoveltySearch class, unchanged) and to exploitation by emitters started
 // from the rewarded policies NS met. With no reward ever found it is NS,
 // draw for draw.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ class Serene : public Algorithm {
   const NoveltySearch& novelty_search() const { return ns_; }
   const PolicySet& reward_archive() const { return reward_archive_; }
   const std::vector<PhaseRecord>& phases() const { return phases_; }
+  // The emitter buffer: the emitters alive, running ones included (in an
+  // emitter phase), in the order they were created.
+  const std::vector<Emitter>& emitter_buffer() const { return emitters_; }
   // Every emitter, finished or alive, by id.
   std::vector<EmitterRecord> emitter_records() const;
 
@@ -54,7 +58,14 @@ class Serene : public Algorithm {
   // Both return the evaluations they spent.
   long bootstrap(EvaluationBudget& budget, long share);
   long run_emitters(EvaluationBudget& budget, long share);
+  // One generation of every running emitter (`running`: their ids, in the
+  // order they were picked), their children evaluated in one batch; the
+  // emitters that stagnate are finished and leave `running`.
+  void emitter_round(EvaluationBudget& budget, std::vector<long>& running,
+                     const std::function<double(const double* bd)>& novelty);
+  // A buffered emitter (not running), by the rule of docs/spec.md §4.
   std::size_t pick_emitter();
+  std::size_t emitter_index(long id) const;
   // Rewarded policies of an exploration batch: the reward archive and the
   // candidates. `generation`: the NS policies that sigma_i is measured
   // against when taken at discovery.

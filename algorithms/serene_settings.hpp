@@ -26,6 +26,9 @@ enum class BootstrapRule { paper, released };
 // began (the paper), or its first lambda/2 generations (the released code).
 enum class ImprovementBaseline { phase, birth };
 
+// --parallel-emitters N, this project's option for clusters (docs/spec.md §4
+// keeps the paper's schedule as N = 1): up to N emitters run side by side, one
+// generation each per round, all their children evaluated as one batch.
 struct SereneSettings {
   long chunk = 1000;                 // K: evaluations of one phase
   int emitter_population = 6;        // M_E
@@ -35,6 +38,7 @@ struct SereneSettings {
   EmitterSigmaAt emitter_sigma_at = EmitterSigmaAt::discovery;
   BootstrapRule bootstrap_rule = BootstrapRule::paper;
   ImprovementBaseline improvement_baseline = ImprovementBaseline::phase;
+  std::size_t parallel_emitters = 1;  // N, see above
 };
 
 }  // namespace serene

@@ -84,6 +84,27 @@ class RedarmCheckpoints : public serene::testing::TaskBinaryTest {
     return at;
   }
 
+  // The checkpoint at `at` of the SERENE run in "resumed" fell while emitters
+  // ran: the emitter-phase count grows across the metrics rows (every 100
+  // evaluations) around it.
+  void expect_emitters_ran_around(long at) {
+    std::vector<std::vector<long>> rows;
+    std::istringstream lines(slurp(dir_ / "resumed" / "metrics.csv"));
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line)) {
+      std::vector<long> row;
+      std::istringstream fields(line);
+      for (std::string field; std::getline(fields, field, ',');)
+        row.push_back(std::stol(field.substr(0, field.find('.'))));
+      rows.push_back(row);
+    }
+    const std::size_t before = at / 100 - 1;  // the row at floor(at / 100) * 100
+    ASSERT_LT(before + 1, rows.size());
+    EXPECT_LT(rows[before].back(), rows[before + 1].back()) << "no emitter step around evaluation " << at;
+    EXPECT_GT(rows[before].back(), 0) << "the exploitation phase had not started";
+  }
+
   // A finished checkpointed run cut back to its checkpoint: a resumable folder.
   fs::path interrupted_run(const std::string& name, const std::string& arguments) {
     const fs::path out = dir_ / name;
@@ -110,22 +131,35 @@ TEST_F(RedarmCheckpoints, SereneResumedMidEmitterPhaseEqualsTheUninterruptedRun)
   const std::string arguments = "--algo serene --budget 3500 --seed 1 --metrics-every 100";
   const long at = check_resume_matches(arguments, 1350);
   EXPECT_LT(at, 3500);
-  // The checkpoint fell while emitters ran: the emitter-phase count grows
-  // across the metrics rows around it.
-  std::vector<std::vector<long>> rows;
-  std::istringstream lines(slurp(dir_ / "resumed" / "metrics.csv"));
-  std::string line;
-  std::getline(lines, line);
-  while (std::getline(lines, line)) {
-    std::vector<long> row;
-    std::istringstream fields(line);
-    for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stol(field.substr(0, field.find('.'))));
-    rows.push_back(row);
-  }
-  const std::size_t before = at / 100 - 1;  // the row at floor(at / 100) * 100
-  ASSERT_LT(before + 1, rows.size());
-  EXPECT_LT(rows[before].back(), rows[before + 1].back()) << "no emitter step around evaluation " << at;
-  EXPECT_GT(rows[before].back(), 0) << "the exploitation phase had not started";
+  expect_emitters_ran_around(at);
+}
+
+TEST_F(RedarmCheckpoints, SereneWithParallelEmittersResumedEqualsTheUninterruptedRun) {
+  // Checkpointed in the second exploitation phase, where several emitters run.
+  const std::string arguments = "--algo serene --budget 5000 --seed 1 --metrics-every 100 --parallel-emitters 4";
+  const long at = check_resume_matches(arguments, 4700);
+  EXPECT_LT(at, 5000);
+  expect_emitters_ran_around(at);
+  // --resume took N = 4 back from config.json: it was not given again.
+  const auto config = nlohmann::json::parse(slurp(dir_ / "resumed" / "config.json"));
+  EXPECT_EQ(config["algorithm_settings"]["serene"]["parallel_emitters"], 4);
+  // And N = 4 is not the paper's schedule: the run differs from N = 1's.
+  const fs::path paper = dir_ / "paper";
+  ASSERT_EQ(run("--algo serene --budget 5000 --seed 1 --metrics-every 100 --threads 2 --out " + paper.string())
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(paper / "reward_archive.csv"), slurp(dir_ / "resumed" / "reward_archive.csv"));
+}
+
+TEST_F(RedarmCheckpoints, SereneWithOneParallelEmitterIsTheDefaultRun) {
+  const std::string arguments = "--algo serene --budget 3000 --seed 1 --threads 2 --metrics-every 100 --out ";
+  const fs::path given = dir_ / "given", not_given = dir_ / "not_given";
+  ASSERT_EQ(run(arguments + given.string() + " --parallel-emitters 1").exit_code, 0);
+  ASSERT_EQ(run(arguments + not_given.string()).exit_code, 0);
+  expect_same_results(results_of(given), results_of(not_given));
+  EXPECT_EQ(slurp(given / "config.json"), slurp(not_given / "config.json"));
+  EXPECT_FALSE(nlohmann::json::parse(slurp(given / "config.json"))["algorithm_settings"]["serene"].contains(
+      "parallel_emitters"));
 }
 
 TEST_F(RedarmCheckpoints, EveryOtherAlgorithmResumedEqualsTheUninterruptedRun) {

@@ -106,15 +106,18 @@ TEST_F(SereneBinary, FlagsAreDocumentedAndChecked) {
   const std::string help = read_text(dir_ / "stdout.txt");
   for (const char* flag : {"serene", "--chunk-size", "--emitter-pop-size", "--bootstrap-generations",
                            "--stagnation-window", "--novelty-exclusion", "--emitter-sigma-at", "--bootstrap-rule",
-                           "--improvement-baseline"})
+                           "--improvement-baseline", "--parallel-emitters"})
     EXPECT_NE(help.find(flag), std::string::npos) << flag;
   for (const char* bad : {"--chunk-size 2", "--emitter-pop-size 0", "--bootstrap-generations 1",
                           "--stagnation-window 39", "--novelty-exclusion closest", "--emitter-sigma-at later",
-                          "--bootstrap-rule both", "--improvement-baseline never"}) {
+                          "--bootstrap-rule both", "--improvement-baseline never", "--parallel-emitters 0",
+                          "--parallel-emitters -1", "--parallel-emitters 1.5",
+                          "--parallel-emitters 99999999999999999999999"}) {
     EXPECT_EQ(run_redarm(std::string("--algo serene --budget 100 ") + bad + " --out " + (dir_ / "bad").string(), dir_), 2)
         << bad;
     const std::string error = read_text(dir_ / "stderr.txt");
     EXPECT_EQ(error.rfind("serene_redarm: error: ", 0), 0u) << error;
+    EXPECT_EQ(std::count(error.begin(), error.end(), '\n'), 1) << error;
     EXPECT_FALSE(fs::exists(dir_ / "bad"));
   }
 }

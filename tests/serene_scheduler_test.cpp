@@ -121,18 +121,23 @@ TEST(SereneScheduler, ExploitsOnlyAfterTheFirstRewardAndAccountsForEveryEvaluati
 }
 
 TEST(SereneScheduler, SpendsExactlyTheBudget) {
-  for (long total : {150L, 1066L, 1400L, 4321L, 20000L}) {
-    ToyTask task(4, {{0.95, 0.5, 0.03}});
-    MeteredBudget metered_budget(task, total);
-    EvaluationBudget& budget = metered_budget.budget;
-    Serene serene(settings_with_seed(3), SereneSettings{}, 4);
-    serene.run(budget);
-    metered_budget.log.finish();
-    EXPECT_EQ(budget.used(), total);
-    EXPECT_EQ(metered_budget.log.rows().back().evaluations, total);
-    long spent = 0;
-    for (const PhaseRecord& phase : serene.phases()) spent += phase.evaluations;
-    EXPECT_EQ(spent, total);
+  for (std::size_t parallel : {std::size_t{1}, std::size_t{4}}) {
+    for (long total : {150L, 1066L, 1400L, 4321L, 20000L}) {
+      SCOPED_TRACE(std::to_string(parallel) + " emitters at a time, budget " + std::to_string(total));
+      ToyTask task(4, {{0.95, 0.5, 0.03}});
+      MeteredBudget metered_budget(task, total);
+      EvaluationBudget& budget = metered_budget.budget;
+      SereneSettings settings;
+      settings.parallel_emitters = parallel;
+      Serene serene(settings_with_seed(3), settings, 4);
+      serene.run(budget);
+      metered_budget.log.finish();
+      EXPECT_EQ(budget.used(), total);
+      EXPECT_EQ(metered_budget.log.rows().back().evaluations, total);
+      long spent = 0;
+      for (const PhaseRecord& phase : serene.phases()) spent += phase.evaluations;
+      EXPECT_EQ(spent, total);
+    }
   }
 }
 
@@ -179,13 +184,15 @@ TEST(SereneScheduler, OneSeedFixesTheRunAndTheExclusionRuleMatters) {
 }
 
 TEST(SereneScheduler, OneAndTwoThreadsGiveTheSameArmRun) {
-  auto run = [](int threads) {
+  auto run = [](int threads, std::size_t parallel_emitters) {
     redarm::RedarmSettings settings;
     settings.threads = threads;
     redarm::RedarmEvaluator arm(settings);
     MeteredBudget metered_budget(arm, 3000);
     EvaluationBudget& budget = metered_budget.budget;  // seed 1 meets its first reward at evaluation 1903
-    Serene serene(settings_with_seed(1), SereneSettings{}, arm.problem().genome_size);
+    SereneSettings serene_settings;
+    serene_settings.parallel_emitters = parallel_emitters;
+    Serene serene(settings_with_seed(1), serene_settings, arm.problem().genome_size);
     serene.run(budget);
     metered_budget.log.finish();
     std::vector<double> everything = flat(serene.reward_archive());
@@ -194,10 +201,13 @@ TEST(SereneScheduler, OneAndTwoThreadsGiveTheSameArmRun) {
     for (const MetricsRow& row : metered_budget.log.rows()) everything.push_back(row.coverage);
     return std::make_pair(everything, serene.tables().front().rows);
   };
-  const auto one = run(1), two = run(2);
-  EXPECT_EQ(one.first, two.first);
-  EXPECT_EQ(one.second, two.second);
-  EXPECT_FALSE(one.second.empty());  // emitters ran
+  for (std::size_t parallel_emitters : {std::size_t{1}, std::size_t{4}}) {
+    SCOPED_TRACE(parallel_emitters);
+    const auto one = run(1, parallel_emitters), two = run(2, parallel_emitters);
+    EXPECT_EQ(one.first, two.first);
+    EXPECT_EQ(one.second, two.second);
+    EXPECT_FALSE(one.second.empty());  // emitters ran
+  }
 }
 
 }  // namespace

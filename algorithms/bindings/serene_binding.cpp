@@ -52,6 +52,11 @@ AlgorithmBinding serene_binding() {
                      "SERENE: what an emitter's improvement is measured from; phase: its generation when the "
                      "exploitation phase began (the paper), birth: its first lambda/2 generations (the released "
                      "code)");
+    app.add_option("--parallel-emitters", serene.parallel_emitters,
+                   "SERENE: emitters N running side by side, their children evaluated as one batch of up to N x "
+                   "m M_E (not the paper's schedule, which is N = 1; for many cores)")
+        ->transform(whole_number_in<std::size_t>(1))
+        ->capture_default_str();
   };
   binding.check = [](const PluginSettings& own) {
     const SereneSettings serene = own.value<SereneSettings>();
@@ -59,6 +64,7 @@ AlgorithmBinding serene_binding() {
       throw std::invalid_argument("--chunk-size must be at least 3 (a third of it goes to the bootstrap)");
     if (serene.emitter_population < 1) throw std::invalid_argument("--emitter-pop-size must be at least 1");
     if (serene.bootstrap_generations < 2) throw std::invalid_argument("--bootstrap-generations must be at least 2");
+    if (serene.parallel_emitters < 1) throw std::invalid_argument("--parallel-emitters must be at least 1");
     if (serene.stagnation_window != 0 && serene.stagnation_window < 2 * kStagnationEnds)
       throw std::invalid_argument("--stagnation-window must be 0 (the paper's formula) or at least " +
                                   std::to_string(2 * kStagnationEnds));
@@ -76,6 +82,9 @@ AlgorithmBinding serene_binding() {
         {"emitter_sigma_at", name_of(kSigmaAt, serene.emitter_sigma_at)},
         {"bootstrap_rule", name_of(kBootstrapRules, serene.bootstrap_rule)},
         {"improvement_baseline", name_of(kBaselines, serene.improvement_baseline)}};
+    // Recorded only when it is not the paper's schedule, so that the files of a
+    // run without the flag stay those of the builds before it.
+    if (serene.parallel_emitters != 1) algorithm_settings["serene"]["parallel_emitters"] = serene.parallel_emitters;
   };
   binding.read = [](const nlohmann::json& algorithm_settings, PluginSettings& own) {
     const nlohmann::json& stored = algorithm_settings.at("serene");
@@ -89,6 +98,7 @@ AlgorithmBinding serene_binding() {
     serene.bootstrap_rule = value_named(kBootstrapRules, stored.at("bootstrap_rule"), "bootstrap_rule");
     serene.improvement_baseline =
         value_named(kBaselines, stored.at("improvement_baseline"), "improvement_baseline");
+    serene.parallel_emitters = stored.value("parallel_emitters", std::size_t{1});
   };
   binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
     return std::unique_ptr<Algorithm>(new Serene(shared, own.value<SereneSettings>(), genome_size));

@@ -137,7 +137,7 @@ class Serene(Algorithm):
     """SERENE: novelty search and reward emitters sharing the budget chunk by chunk
     (own settings: chunk_size, emitter_pop_size, bootstrap_generations,
     stagnation_window, novelty_exclusion, emitter_sigma_at, bootstrap_rule,
-    improvement_baseline)."""
+    improvement_baseline, parallel_emitters)."""
     name = "serene"
 
 

@@ -19,6 +19,7 @@ SMALL_RUNS = [
     ("redarm", algorithms.CmaMe, {"cmame_emitters": 2, "cmame_population": 12, "cmame_sigma0": 0.25}),
     ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "emitter_pop_size": 5}),
     ("hardmaze", algorithms.Serene, {"chunk_size": 300, "bootstrap_rule": "released"}),
+    ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "parallel_emitters": 4}),
     ("curling", algorithms.MapElites, {"me_initial": 50}),
 ]
 TASK_CLASSES = {"redarm": serene.tasks.RedundantArm, "hardmaze": serene.tasks.HardMaze, "curling": serene.tasks.Curling}
@@ -92,6 +93,22 @@ def test_run_with_a_budget_stops_early_and_continues_to_the_same_end():
     assert 300 <= parts.evaluations < 1000 and not parts.done
     parts.run(point_robot)
     assert parts.done and np.array_equal(parts.archives["novelty"].bd, whole.archives["novelty"].bd)
+
+
+def test_parallel_emitters_put_several_emitters_children_in_one_batch():
+    def batch_sizes(**settings):
+        search, sizes = algorithms.Serene(POINT, seed=4, budget=6000, chunk_size=300, **settings), set()
+        genomes = search.ask()
+        while genomes is not None:
+            sizes.add(len(genomes))
+            search.tell(point_robot(genomes))
+            genomes = search.ask()
+        return sizes
+    emitter_rounds = {24, 36, 48}  # 2 to 4 emitters' 12 children; NS asks 100 or 200, a bootstrap 6 or 12
+    assert batch_sizes(parallel_emitters=4) & emitter_rounds
+    assert not batch_sizes() & emitter_rounds
+    with pytest.raises(ValueError, match="--parallel-emitters"):
+        algorithms.Serene(POINT, parallel_emitters=0)
 
 
 def test_settings_are_checked_by_the_algorithms_flags():
