@@ -58,7 +58,8 @@ struct WatchedRun {
 
 // A small reward area at the edge, which seed 4 reaches after a few
 // exploration chunks and where at most 3 emitters live at a time; and a wide
-// one, where dozens do.
+// one, where dozens do. The shortest stagnation window (40 generations) makes
+// emitters stop, and others take their slots, within a phase.
 const std::vector<RewardArea> kEdgeArea = {{0.93, 0.5, 0.03}};
 const std::vector<RewardArea> kWideArea = {{0.8, 0.5, 0.15}};
 
@@ -68,6 +69,7 @@ WatchedRun watched_run(std::size_t parallel, long total, const std::vector<Rewar
   EvaluationBudget budget(task, total);
   SereneSettings settings;
   settings.parallel_emitters = parallel;
+  settings.stagnation_window = 40;
   Serene serene(settings_with_seed(4), settings, kGenes);
   RoundWatch watch(serene, task);
   budget.add_observer(watch);
@@ -117,17 +119,22 @@ EmitterStage ending_of(const WatchedRun& run, long id) {
   return EmitterStage::candidate;
 }
 
-// Checks every round of `run` against the rule; counts the rounds with every
-// slot taken and those with fewer emitters than slots.
-void expect_the_round_rule(const WatchedRun& run, std::size_t parallel, long total, std::size_t& full_rounds,
-                           std::size_t& short_rounds) {
+// How often the cases of the rule were met.
+struct RoundCounts {
+  std::size_t full = 0;     // every slot taken
+  std::size_t short_ = 0;   // fewer emitters than slots
+  std::size_t refills = 0;  // an emitter picked while others ran on
+};
+
+// Checks every round of `run` against the rule.
+void expect_the_round_rule(const WatchedRun& run, std::size_t parallel, long total, RoundCounts& counts) {
   for (std::size_t r = 0; r < run.rounds.size(); ++r) {
     const EmitterRound& round = run.rounds[r];
     SCOPED_TRACE(round.first_evaluation);
     // As many running as there are slots, or as there are emitters.
     EXPECT_EQ(round.drawn.size(), std::min(parallel, round.alive));
-    full_rounds += round.drawn.size() == parallel;
-    short_rounds += round.drawn.size() < parallel;
+    counts.full += round.drawn.size() == parallel;
+    counts.short_ += round.drawn.size() < parallel;
     const std::vector<long> order = batch_order(round);
     ASSERT_EQ(order.size(), round.drawn.size()) << "the batch is not the running emitters' children";
     // 12 children each, but for the budget's last round.
@@ -148,6 +155,7 @@ void expect_the_round_rule(const WatchedRun& run, std::size_t parallel, long tot
     // (Those the budget left without children are in no known order.)
     const std::size_t drew = std::count_if(round.drawn.begin(), round.drawn.end(),
                                            [](const auto& emitter) { return !emitter.second.empty(); });
+    counts.refills += kept.size() < order.size() && !kept.empty();
     kept.resize(std::min(kept.size(), drew));
     EXPECT_TRUE(std::equal(kept.begin(), kept.end(), order.begin())) << "emitters reordered";
   }
@@ -156,17 +164,17 @@ void expect_the_round_rule(const WatchedRun& run, std::size_t parallel, long tot
 TEST(ParallelEmitters, ARoundIsOneBatchOfTheChildrenOfUpToNEmittersInPickOrder) {
   const long total = 30000;
   for (std::size_t parallel : {std::size_t{1}, std::size_t{4}}) {
-    std::size_t full_rounds = 0, short_rounds = 0;
+    RoundCounts counts;
     for (const std::vector<RewardArea>& areas : {kEdgeArea, kWideArea}) {
       SCOPED_TRACE(std::to_string(parallel) + " at a time, area radius " + std::to_string(areas[0].radius));
       const WatchedRun run = watched_run(parallel, total, areas);
       ASSERT_FALSE(run.rounds.empty());
-      expect_the_round_rule(run, parallel, total, full_rounds, short_rounds);
+      expect_the_round_rule(run, parallel, total, counts);
     }
-    // Both cases were met: every slot taken, and fewer emitters than slots.
-    EXPECT_GT(full_rounds, 10u);
+    EXPECT_GT(counts.full, 10u);
     if (parallel > 1) {
-      EXPECT_GT(short_rounds, 10u);
+      EXPECT_GT(counts.short_, 10u);
+      EXPECT_GE(counts.refills, 5u);
     }
   }
 }
