@@ -16,6 +16,7 @@ variants="$out/variants_100k"
 "$campaign" $grid --algos cmame --budget 100000 --out "$variants/cmame_entered_first" -- --cmame-ranking entered-first
 "$campaign" $grid --algos serene --budget 100000 --out "$variants/serene_sigma_at_bootstrap" -- --emitter-sigma-at bootstrap
 "$campaign" $grid --algos serene --budget 100000 --out "$variants/serene_bootstrap_released" -- --bootstrap-rule released
+"$campaign" $grid --algos serene --budget 100000 --out "$variants/parallel_emitters_4" -- --parallel-emitters 4
 "$campaign" $grid --algos serene,ns,nsga2,me,cmame,rnd --budget 500000 --checkpoint-every 50000 \
   --out "$out/paper_budget"
 results="$root/docs/results/paper_budget"
