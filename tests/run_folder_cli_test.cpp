@@ -106,6 +106,9 @@ TEST_F(RunFolderOutput, AReplacementKilledAtAnyMomentNeverMixesTwoRuns) {
     saw_new_run = saw_new_run || !earlier_run;
     for (const auto& [name, content] : now) {
       if (name.rfind(".serene-write-test", 0) == 0) continue;  // the writability probe
+      // A write killed before its rename leaves its temporary: never read as a
+      // run file, and removed by the next run in this folder.
+      if (!temporary_target(name).empty()) continue;
       if (earlier_run)
         EXPECT_TRUE(earlier.count(name) && earlier.at(name) == content) << name;
       else

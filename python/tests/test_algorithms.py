@@ -253,21 +253,27 @@ def test_ctrl_c_interrupts_and_the_run_goes_on_unchanged():
             return serene.Evaluations(np.tanh(g[:, :2]), np.zeros(len(g)), np.full(len(g), -1))
         reference = algorithms.NoveltySearch(problem, seed=9, budget=4000, pop_size=200).run(evaluate)
         search = algorithms.NoveltySearch(problem, seed=9, budget=4000, pop_size=200)
-        go = threading.Event()  # set inside the try: no signal lands before it
+        # Ctrl-C raises only while armed, and disarms as it raises: a press that
+        # lands outside search.run (in the loop, in threading's own locks) is
+        # ignored instead of escaping the try or leaving a lock held.
+        armed = [False]
+        def on_ctrl_c(signum, frame):
+            if armed[0]:
+                armed[0] = False
+                raise KeyboardInterrupt
+        signal.signal(signal.SIGINT, on_ctrl_c)
         def press_ctrl_c():
-            go.wait()
             for _ in range(20):
                 threading.Event().wait(0.003)
                 os.kill(os.getpid(), signal.SIGINT)
         presser = threading.Thread(target=press_ctrl_c)
         interrupts = 0
         presser.start()
-        while True:
+        while presser.is_alive():
             try:
-                go.set()
+                armed[0] = True
                 search.run(evaluate)
-                if not presser.is_alive():
-                    break
+                armed[0] = False
             except KeyboardInterrupt:
                 interrupts += 1
         presser.join()
