@@ -100,6 +100,7 @@ def main():
         for n in emitters:
             ax.plot(dense, [wall_seconds(r, args, shares, n)[0] / 3600 for r in dense],
                     label="N = %d emitters a batch" % n if len(emitters) > 1 else "model")
+        ax.plot(dense, [one / r / 3600 for r in dense], ":", color="grey", label="linear in the ranks")
         ax.set_xscale("log", base=2)
         ax.set_yscale("log")
         ax.set_xlabel("MPI ranks (%d thread%s each)" % (args.threads, "s" if args.threads > 1 else ""))
