@@ -1,11 +1,12 @@
 // curling_agreement: the SoA backend against Box2D on what the experiment
 // sees, the final ball positions of a set of genomes (the study behind the
 // agreement table of docs/tasks/curling.md, "Agreement on what the experiment sees").
-//   curling_agreement [--random N] [--seed S] [--threads T] [--golden FILE]
+//   curling_agreement [--random N] [--seed S] [--threads T] [--golden FILE] [--math exact|fast]
 // evaluates the golden genomes, N random N(0, 1) genomes and N random
 // N(0, 2.5^2) genomes (clipped to [-5, 5]) on both backends and prints one
 // Markdown row per set and backend, then how far apart the two backends put
-// the same genome's ball.
+// the same genome's ball. --math sets the SoA backend's (Box2D, the
+// reference, stays exact).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,7 +54,7 @@ GenomeMatrix read_golden_genomes(const std::string& path) {
   return genomes;
 }
 
-void report(const char* set, const GenomeMatrix& genomes, int threads) {
+void report(const char* set, const GenomeMatrix& genomes, int threads, MathMode soa_math) {
   Evaluations outcomes[2];
   double seconds[2];
   const Backend backends[2] = {Backend::box2d, Backend::soa};
@@ -62,6 +63,7 @@ void report(const char* set, const GenomeMatrix& genomes, int threads) {
     CurlingSettings settings;
     settings.backend = backends[b];
     settings.threads = threads;
+    if (backends[b] == Backend::soa) settings.math = soa_math;
     CurlingEvaluator evaluator(settings);
     problem = evaluator.problem();
     const auto begin = std::chrono::steady_clock::now();
@@ -78,8 +80,9 @@ void report(const char* set, const GenomeMatrix& genomes, int threads) {
   }
   for (int b = 0; b < 2; ++b) {
     const OutcomeStatistics s = outcome_statistics(outcomes[b], problem);
-    std::printf("| %s | %zu | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.1f |\n", set, s.episodes,
-                name_of(kBackends, backends[b]).c_str(),
+    const std::string backend = name_of(kBackends, backends[b]) +
+                                (backends[b] == Backend::soa && soa_math == MathMode::fast ? " (--math fast)" : "");
+    std::printf("| %s | %zu | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.1f |\n", set, s.episodes, backend.c_str(),
                 s.rewarded_share[0], s.rewarded_share[1], s.coverage, s.untouched_share, s.wall_share,
                 genomes.rows() / seconds[b]);
   }
@@ -95,12 +98,15 @@ int main(int argc, char** argv) {
   unsigned seed = 2021;
   int threads = 2;
   std::string golden = SERENE_CURLING_GOLDEN;
+  MathMode soa_math = MathMode::exact;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string flag = argv[a];
     if (flag == "--random") random_count = std::strtoul(argv[a + 1], nullptr, 10);
     else if (flag == "--seed") seed = static_cast<unsigned>(std::strtoul(argv[a + 1], nullptr, 10));
     else if (flag == "--threads") threads = std::atoi(argv[a + 1]);
     else if (flag == "--golden") golden = argv[a + 1];
+    else if (flag == "--math" && std::string(argv[a + 1]) == "fast") soa_math = MathMode::fast;
+    else if (flag == "--math" && std::string(argv[a + 1]) == "exact") soa_math = MathMode::exact;
     else {
       std::fprintf(stderr, "curling_agreement: error: unknown flag %s\n", argv[a]);
       return 2;
@@ -109,16 +115,16 @@ int main(int argc, char** argv) {
   try {
     std::printf("| genomes | count | backend | rewarded area 0 | rewarded area 1 | coverage | untouched | against a wall | episodes/s |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
-    report("golden", read_golden_genomes(golden), threads);
+    report("golden", read_golden_genomes(golden), threads, soa_math);
     Random random(seed);
     GenomeMatrix genomes(random_count, kNetwork.genome_size());
     for (std::size_t i = 0; i < random_count; ++i) sample_genome(random, genomes.row(i), genomes.genome_size());
-    report("random N(0,1)", genomes, threads);
+    report("random N(0,1)", genomes, threads, soa_math);
     // Wider genomes, the golden protocol's sigma = 2.5 draws: bang-bang
     // controllers that reach the reward areas more often.
     for (std::size_t g = 0; g < random_count * genomes.genome_size(); ++g)
       genomes.data()[g] = std::clamp(2.5 * random.normal(), -kGeneLimit, kGeneLimit);
-    report("random N(0,2.5^2)", genomes, threads);
+    report("random N(0,2.5^2)", genomes, threads, soa_math);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "curling_agreement: error: %s\n", e.what());
     return 1;

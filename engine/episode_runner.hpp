@@ -39,6 +39,7 @@ struct EpisodeSettings {
   int threads = 1;
   std::size_t tile_size = 1;  // individuals one thread steps together
   BatchHome home = BatchHome::per_tile;
+  MathMode math = MathMode::exact;  // the controller's exp; the task's batches take it for their own
 };
 
 // Each throws std::invalid_argument, with the message the evaluators share.
@@ -57,7 +58,7 @@ class EpisodeRunner {
   using MakeBatch = std::function<std::unique_ptr<Batch>(std::size_t count)>;
 
   EpisodeRunner(const NetworkShape& network, EpisodeSettings settings, MakeBatch make_batch)
-      : controller_(network), settings_(std::move(settings)), make_batch_(std::move(make_batch)) {
+      : controller_(network, settings.math), settings_(std::move(settings)), make_batch_(std::move(make_batch)) {
     check_episode_steps(settings_.episode_steps);
   }
 

@@ -65,6 +65,18 @@ Controller::LayerSums sums_for(int in, int out) {
   return layer_sums;
 }
 
+// A layer's activations with the C library's exp, one call a value.
+void activate_exact(double* y, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) y[k] = bipolar_sigmoid<ExactMath>(y[k]);
+}
+
+// With our inline exp (--math fast): the loop vectorises, whatever the count
+// (omp simd: -O2's cost model would not take a loop that needs a remainder).
+void activate_fast(double* y, std::size_t count) {
+#pragma omp simd
+  for (std::size_t k = 0; k < count; ++k) y[k] = bipolar_sigmoid<FastMath>(y[k]);
+}
+
 }  // namespace
 
 std::size_t NetworkShape::genome_size() const {
@@ -74,7 +86,7 @@ std::size_t NetworkShape::genome_size() const {
 
 int NetworkShape::max_width() const { return std::max({inputs, hidden_width, outputs}); }
 
-Controller::Controller(const NetworkShape& shape) : shape_(shape) {
+Controller::Controller(const NetworkShape& shape, MathMode math) : shape_(shape), math_(math) {
   if (shape.inputs < 1 || shape.hidden_width < 1 || shape.hidden_layers < 1 || shape.outputs < 1)
     throw std::invalid_argument("network shape needs at least one input, hidden layer and output");
   std::vector<int> widths{shape.inputs};
@@ -87,8 +99,6 @@ Controller::Controller(const NetworkShape& shape) : shape_(shape) {
   }
   genome_size_ = offset;
 }
-
-double bipolar_sigmoid(double z) { return 2.0 / (1.0 + std::exp(-z)) - 1.0; }
 
 void Controller::forward(const double* genome, const double* observation, double* actions,
                          double* scratch) const {
@@ -104,7 +114,10 @@ void Controller::forward_batch(const double* genomes, std::size_t genome_stride,
     const Layer& layer = layers_[l];
     double* y = (l + 1 == layers_.size()) ? actions : buffers[l % 2];
     layer.sums(layer.in, layer.out, genomes, genome_stride, layer.offset, count, x, y);
-    for (std::size_t k = 0; k < count * layer.out; ++k) y[k] = bipolar_sigmoid(y[k]);
+    if (math_ == MathMode::fast)
+      activate_fast(y, count * layer.out);
+    else
+      activate_exact(y, count * layer.out);
     x = y;
   }
 }

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "engine/math_mode.hpp"
+
 namespace serene {
 
 struct NetworkShape {
@@ -23,7 +25,8 @@ struct NetworkShape {
 // individual's parameters are a row of a genome matrix.
 class Controller {
  public:
-  explicit Controller(const NetworkShape& shape);
+  // `math`: the exp of the activations (engine/math_mode.hpp).
+  explicit Controller(const NetworkShape& shape, MathMode math = MathMode::exact);
 
   const NetworkShape& shape() const { return shape_; }
   std::size_t genome_size() const { return genome_size_; }
@@ -57,11 +60,15 @@ class Controller {
     LayerSums sums;      // a kernel for this shape, or the general loop
   };
   NetworkShape shape_;
+  MathMode math_;
   std::size_t genome_size_;
   std::vector<Layer> layers_;
 };
 
-// 2/(1+e^-z) - 1, i.e. tanh(z/2), with the C library's exp.
-double bipolar_sigmoid(double z);
+// 2/(1+e^-z) - 1, i.e. tanh(z/2), with the C library's exp or (FastMath) ours.
+template <class Math = ExactMath>
+double bipolar_sigmoid(double z) {
+  return 2.0 / (1.0 + Math::exp(-z)) - 1.0;
+}
 
 }  // namespace serene

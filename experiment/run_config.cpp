@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/named_option.hpp"
 #include "algorithms/bindings/whole_number.hpp"
 
 namespace serene {
@@ -73,6 +74,9 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   app.add_option("--episode-steps", config.episode_steps, "Steps of an episode")
       ->transform(whole_number_in(1))
       ->capture_default_str();
+  add_named_option(app, "--math", config.math, kMathModes,
+                   "exp, sin and cos: exact (the C library's, the reference results) or fast (the project's own, "
+                   "a few ulps off: other results; docs/development.md)");
   search.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
       ->transform(whole_number_in(1L))
       ->capture_default_str();
@@ -140,6 +144,8 @@ json config_json(const RunConfig& config, const TaskBinding& task, const Problem
                    {"reward_areas", problem.reward_areas}}},
                  {"task_settings", task.describe(config.own)}};
   if (config.checkpoint_every > 0) record["checkpoint_every"] = config.checkpoint_every;
+  // Only when not the default: an exact run's config.json is what it was before the flag.
+  if (config.math != MathMode::exact) record["math"] = name_of(kMathModes, config.math);
   find_algorithm(config.algorithm).describe(config.own, problem, record["algorithm_settings"]);
   return record;
 }
@@ -205,6 +211,7 @@ void read_result_settings(const json& record, const TaskBinding& task, RunConfig
   record.at("episode_steps").get_to(config.episode_steps);
   record.at("metrics_every").get_to(config.metrics_every);
   config.checkpoint_every = record.value("checkpoint_every", 0L);
+  config.math = value_named(kMathModes, record.value("math", name_of(kMathModes, MathMode::exact)), "math");
   const json& algorithm_settings = record.at("algorithm_settings");
   AlgorithmSettings& search = config.search;
   algorithm_settings.at("population").get_to(search.population);

@@ -28,6 +28,7 @@ struct RunConfig {
   bool quiet = false;
   std::string eval;  // replay mode: the genomes to evaluate
   int episode_steps = 0;
+  MathMode math = MathMode::exact;  // --math
   long metrics_every = 1000;
   long checkpoint_every = 0;  // 0: no checkpoints
   std::string resume;         // the run folder to continue

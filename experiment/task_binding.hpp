@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/evaluation.hpp"
+#include "engine/math_mode.hpp"
 #include "engine/plugin_settings.hpp"
 #include "engine/reward_areas.hpp"
 
@@ -23,6 +24,7 @@ struct TaskRuntime {
   int threads = 1;
   int episode_steps = 0;
   std::uint64_t seed = 1;  // --seed, for tasks with random draws of their own
+  MathMode math = MathMode::exact;  // --math
 };
 
 struct TaskBinding {

@@ -232,6 +232,17 @@ TEST_F(RedarmCheckpoints, RefusesWhatCannotContinueTheRun) {
   EXPECT_FALSE(fs::exists(dir_ / "zero"));
 }
 
+TEST_F(RedarmCheckpoints, AFastMathRunResumesFastAndRefusesExact) {
+  // Resumed, it goes on with the checkpoint's math: the same end as without the interruption.
+  EXPECT_GT(check_resume_matches("--algo ns --seed 4 --episode-steps 50 --budget 1500 --math fast", 600), 0);
+  const fs::path fast = interrupted_run("fast", "--algo ns --budget 1500 --episode-steps 50 --checkpoint-every 600 --math fast");
+  expect_refusal("--resume " + fast.string() + " --math exact", fast,
+                 "settings differ from the checkpoint's: math (checkpoint: \"fast\", now: unset)");
+  const fs::path exact = interrupted_run("exact", "--algo ns --budget 1500 --episode-steps 50 --checkpoint-every 600");
+  expect_refusal("--resume " + exact.string() + " --math fast", exact,
+                 "settings differ from the checkpoint's: math (checkpoint: unset, now: \"fast\")");
+}
+
 // The checkpoint in `dir` rewritten by `change` (a valid checksum: the
 // damage is in what it says, not in its bytes).
 template <class Change>

@@ -32,7 +32,7 @@ void check_run_flags(const TaskBinding& task, const std::vector<std::string>& fl
   try {
     app.parse(arguments);
     check_run_config(config);
-    task.make_evaluator(TaskRuntime{1, config.episode_steps, config.search.seed}, config.own);
+    task.make_evaluator(TaskRuntime{1, config.episode_steps, config.search.seed, config.math}, config.own);
   } catch (const CLI::CallForHelp&) {
     throw std::invalid_argument("run flags after --: --help is not a run flag");
   } catch (const std::exception& refused) {

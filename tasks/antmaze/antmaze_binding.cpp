@@ -49,6 +49,7 @@ TaskBinding antmaze_binding() {
     antmaze::AntmazeSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
+    settings.math = runtime.math;
     settings.reset_noise = flags.reset_noise;
     settings.seed = runtime.seed;
     // MuJoCo's XML loader keeps the last parsed model in a global (for

@@ -31,7 +31,7 @@ namespace {
 // busy to the end of a batch of any size. MuJoCo's data is too big to keep
 // one per tile: each thread reuses its own.
 EpisodeSettings episode_settings(const AntmazeSettings& settings) {
-  return {"antmaze", settings.episode_steps, settings.threads, 1, BatchHome::per_thread};
+  return {"antmaze", settings.episode_steps, settings.threads, 1, BatchHome::per_thread, settings.math};
 }
 
 EpisodeRunner<AntBatch>::MakeBatch ant_batches(std::shared_ptr<const AntModel> model,

@@ -20,6 +20,7 @@ namespace serene::antmaze {
 struct AntmazeSettings {
   int episode_steps = kEpisodeSteps;
   int threads = 1;
+  MathMode math = MathMode::exact;  // the controller's exp (MuJoCo's own math stays)
   bool reset_noise = true;  // the original's; off: every episode starts at qpos0, at rest
   std::uint64_t seed = 1;   // the run seed, which fixes the reset noise
 };

@@ -50,6 +50,7 @@ TaskBinding curling_binding() {
     curling::CurlingSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
+    settings.math = runtime.math;
     settings.backend = own.value<CurlingFlags>().backend;
     settings.reward_areas = own.value<CurlingFlags>().task_file.areas;
     return std::unique_ptr<BatchEvaluator>(new curling::CurlingEvaluator(settings));

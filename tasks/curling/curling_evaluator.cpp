@@ -39,9 +39,10 @@ const NamedValues<Backend> kBackends = {{"soa", Backend::soa}, {"box2d", Backend
 CurlingEvaluator::CurlingEvaluator(const CurlingSettings& settings)
     : backend_(settings.backend),
       reward_areas_(settings.reward_areas),
-      soa_(kNetwork, {"curling", settings.episode_steps, settings.threads, kSoaSliceSize},
+      soa_(kNetwork, {"curling", settings.episode_steps, settings.threads, kSoaSliceSize, BatchHome::per_tile, settings.math},
            [](std::size_t count) { return std::make_unique<SoaTables>(count); }),
-      box2d_(kNetwork, {"curling", settings.episode_steps, settings.threads, kBox2dSliceSize},
+      box2d_(kNetwork,
+             {"curling", settings.episode_steps, settings.threads, kBox2dSliceSize, BatchHome::per_tile, settings.math},
              [](std::size_t count) { return std::make_unique<Box2dSlice>(count); }),
       problem_(soa_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 

@@ -22,6 +22,7 @@ struct CurlingSettings {
   int episode_steps = kEpisodeSteps;
   Backend backend = Backend::soa;
   int threads = 1;
+  MathMode math = MathMode::exact;
   std::vector<RewardArea> reward_areas = kRewardAreas;  // a task file may move them
 };
 

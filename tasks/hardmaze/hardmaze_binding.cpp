@@ -57,6 +57,7 @@ TaskBinding hardmaze_binding() {
     hardmaze::HardmazeSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
+    settings.math = runtime.math;
     return std::unique_ptr<BatchEvaluator>(
         new hardmaze::HardmazeEvaluator(hardmaze::read_maze_map(flags.map(), flags.task), flags.task, settings));
   };

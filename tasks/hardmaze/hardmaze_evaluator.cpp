@@ -16,9 +16,10 @@ HardmazeEvaluator::HardmazeEvaluator(std::shared_ptr<const MazeMap> map, const H
                                      const HardmazeSettings& settings)
     : world_size_(static_cast<float>(task.world_size)),
       reward_areas_(task.reward_areas),
-      runner_(task.network(), {"hardmaze", settings.episode_steps, settings.threads, kSliceSize},
-              [map = std::move(map), scene = MazeScene(task)](std::size_t count) {
-                return std::make_unique<MazeBatch>(*map, scene, count);
+      runner_(task.network(),
+              {"hardmaze", settings.episode_steps, settings.threads, kSliceSize, BatchHome::per_tile, settings.math},
+              [map = std::move(map), scene = MazeScene(task), math = settings.math](std::size_t count) {
+                return std::make_unique<MazeBatch>(*map, scene, count, math);
               }),
       problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 

@@ -16,6 +16,7 @@ namespace serene::hardmaze {
 struct HardmazeSettings {
   int episode_steps = kEpisodeSteps;
   int threads = 1;
+  MathMode math = MathMode::exact;
 };
 
 class HardmazeEvaluator : public BatchEvaluator {

@@ -11,8 +11,9 @@ MazeScene::MazeScene(const HardmazeTask& task)
   for (double angle : task.laser_angles_degrees) laser_angles.push_back(degrees_to_radians(angle));
 }
 
-MazeBatch::MazeBatch(const MazeMap& map, const MazeScene& scene, std::size_t count)
+MazeBatch::MazeBatch(const MazeMap& map, const MazeScene& scene, std::size_t count, MathMode math)
     : map_(map),
+      math_(math),
       scene_(scene),
       lasers_(scene.laser_angles.size()),
       x_(count),
@@ -50,8 +51,13 @@ void MazeBatch::step(std::size_t i, const double* actions) {
 }
 
 void MazeBatch::move(std::size_t i, float d_left, float d_right) {
+  math_ == MathMode::fast ? move_with<FastMath>(i, d_left, d_right) : move_with<ExactMath>(i, d_left, d_right);
+}
+
+template <class Math>
+void MazeBatch::move_with(std::size_t i, float d_left, float d_right) {
   Pose pose{x_[i], y_[i], theta_[i]};
-  const Contact contact = move_robot(map_, pose, d_left, d_right);
+  const Contact contact = move_robot<Math>(map_, pose, d_left, d_right);
   x_[i] = pose.x;
   y_[i] = pose.y;
   theta_[i] = pose.theta;
@@ -62,7 +68,7 @@ void MazeBatch::move(std::size_t i, float d_left, float d_right) {
   const float* angles = scene_.laser_angles.data();
   const float range = scene_.laser_range;
   float* lasers = &laser_[i * lasers_];
-  for (std::size_t k = 0, n = lasers_; k < n; ++k) lasers[k] = laser_distance(map_, pose.x, pose.y, pose.theta, angles[k], range);
+  for (std::size_t k = 0, n = lasers_; k < n; ++k) lasers[k] = laser_distance<Math>(map_, pose.x, pose.y, pose.theta, angles[k], range);
 }
 
 }  // namespace serene::hardmaze

@@ -19,7 +19,8 @@ struct MazeScene {
 
 class MazeBatch {
  public:
-  MazeBatch(const MazeMap& map, const MazeScene& scene, std::size_t count);
+  // `math`: the motion's and lasers' sines and cosines.
+  MazeBatch(const MazeMap& map, const MazeScene& scene, std::size_t count, MathMode math = MathMode::exact);
 
   std::size_t size() const { return x_.size(); }
   // Every robot at the start pose, then the reference protocol's zero move,
@@ -43,8 +44,11 @@ class MazeBatch {
 
  private:
   void move(std::size_t i, float d_left, float d_right);
+  template <class Math>
+  void move_with(std::size_t i, float d_left, float d_right);
 
   const MazeMap& map_;
+  const MathMode math_;
   const MazeScene scene_;
   const std::size_t lasers_;
   std::vector<float> x_, y_, theta_;

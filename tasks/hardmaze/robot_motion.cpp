@@ -21,20 +21,27 @@ double normalize_angle(double a) {
   return a;
 }
 
+template <class Math>
 Pose arc_move(const Pose& from, float d_left, float d_right) {
   const float alpha = (d_right - d_left) / kWheelBase;
   if (std::fabs(alpha) > 1e-10) {
     const float r = d_left / alpha + kWheelBase / 2;
     // Displacement in the robot frame, rounded to float before the rotation.
-    const float dx = static_cast<float>((std::cos(static_cast<double>(alpha)) - 1) * r);
-    const float dy = static_cast<float>(std::sin(static_cast<double>(alpha)) * r);
+    double sin_alpha, cos_alpha;
+    Math::sincos(static_cast<double>(alpha), sin_alpha, cos_alpha);
+    const float dx = static_cast<float>((cos_alpha - 1) * r);
+    const float dy = static_cast<float>(sin_alpha * r);
     const double phi = static_cast<float>(from.theta - M_PI / 2);
-    const float rotated_x = static_cast<float>(std::cos(phi) * dx - std::sin(phi) * dy);
-    const float rotated_y = static_cast<float>(std::cos(phi) * dy + std::sin(phi) * dx);
+    double sin_phi, cos_phi;
+    Math::sincos(phi, sin_phi, cos_phi);
+    const float rotated_x = static_cast<float>(cos_phi * dx - sin_phi * dy);
+    const float rotated_y = static_cast<float>(cos_phi * dy + sin_phi * dx);
     return {rotated_x + from.x, rotated_y + from.y, normalize_angle(normalize_angle(alpha) + from.theta)};
   }
-  const float dx = static_cast<float>(d_left * std::cos(static_cast<double>(from.theta)));
-  const float dy = static_cast<float>(d_left * std::sin(static_cast<double>(from.theta)));
+  double sin_theta, cos_theta;
+  Math::sincos(static_cast<double>(from.theta), sin_theta, cos_theta);
+  const float dx = static_cast<float>(d_left * cos_theta);
+  const float dy = static_cast<float>(d_left * sin_theta);
   return {dx + from.x, dy + from.y, normalize_angle(0.0f + from.theta)};
 }
 
@@ -191,10 +198,13 @@ bool first_wall_on_line(const MazeMap& map, int x1, int y1, int x2, int y2, int&
   return false;
 }
 
+template <class Math>
 float laser_distance(const MazeMap& map, float x, float y, float theta, float angle, float range) {
   const float direction = angle + theta;
-  const float end_x = std::cos(direction) * range + x;
-  const float end_y = std::sin(direction) * range + y;
+  float sine, cosine;
+  Math::sincos(direction, sine, cosine);
+  const float end_x = cosine * range + x;
+  const float end_y = sine * range + y;
   int hit_x = 0, hit_y = 0;
   if (!first_wall_on_line(map, map.to_pixel(x), map.to_pixel(y), map.to_pixel(end_x), map.to_pixel(end_y),
                           hit_x, hit_y))
@@ -204,8 +214,9 @@ float laser_distance(const MazeMap& map, float x, float y, float theta, float an
   return std::sqrt(dx * dx + dy * dy);
 }
 
+template <class Math>
 Contact move_robot(const MazeMap& map, Pose& pose, float d_left, float d_right) {
-  const Pose tentative = arc_move(pose, d_left, d_right);
+  const Pose tentative = arc_move<Math>(pose, d_left, d_right);
   const Contact contact = check_collision(map, tentative.x, tentative.y, tentative.theta);
   if (contact.collided)
     pose.theta = tentative.theta;
@@ -213,5 +224,12 @@ Contact move_robot(const MazeMap& map, Pose& pose, float d_left, float d_right) 
     pose = tentative;
   return contact;
 }
+
+template Pose arc_move<ExactMath>(const Pose& from, float d_left, float d_right);
+template Pose arc_move<FastMath>(const Pose& from, float d_left, float d_right);
+template float laser_distance<ExactMath>(const MazeMap& map, float x, float y, float theta, float angle, float range);
+template float laser_distance<FastMath>(const MazeMap& map, float x, float y, float theta, float angle, float range);
+template Contact move_robot<ExactMath>(const MazeMap& map, Pose& pose, float d_left, float d_right);
+template Contact move_robot<FastMath>(const MazeMap& map, Pose& pose, float d_left, float d_right);
 
 }  // namespace serene::hardmaze

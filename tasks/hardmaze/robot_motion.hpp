@@ -2,6 +2,7 @@
 // libfastsim's differential-drive kinematics, collision disc, bumpers and
 // lasers for one robot, with its float/double semantics (tests/data/README.md,
 // "libfastsim details that decide bit-exactness").
+#include "engine/math_mode.hpp"
 #include "tasks/hardmaze/hardmaze_spec.hpp"
 #include "tasks/hardmaze/maze_map.hpp"
 
@@ -16,6 +17,8 @@ float normalize_angle(float a);
 double normalize_angle(double a);
 
 // Exact-arc move by wheel displacements d_left, d_right (Posture::move).
+// Math, here and below: the sines and cosines' (engine/math_mode.hpp).
+template <class Math = ExactMath>
 Pose arc_move(const Pose& from, float d_left, float d_right);
 
 struct Contact {
@@ -30,6 +33,7 @@ Contact check_collision(const MazeMap& map, float x, float y, float theta);
 
 // Distance from (x, y) to the first wall pixel along a laser at `angle` from
 // the heading, or -1 if the ray of `range` meets none.
+template <class Math = ExactMath>
 float laser_distance(const MazeMap& map, float x, float y, float theta, float angle, float range = kLaserRange);
 
 // Supercover Bresenham walk in pixel space from (x1, y1) to (x2, y2) with
@@ -42,6 +46,7 @@ bool first_wall_on_line_stepwise(const MazeMap& map, int x1, int y1, int x2, int
 
 // Robot::move: tentative arc move; on a collision the position reverts and the
 // new heading stays. Returns the contact found at the tentative pose.
+template <class Math = ExactMath>
 Contact move_robot(const MazeMap& map, Pose& pose, float d_left, float d_right);
 
 }  // namespace serene::hardmaze

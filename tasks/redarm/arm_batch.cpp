@@ -4,8 +4,9 @@
 
 namespace serene::redarm {
 
-ArmBatch::ArmBatch(std::size_t count)
-    : angle_(count * kJoints),
+ArmBatch::ArmBatch(std::size_t count, MathMode math)
+    : math_(math),
+      angle_(count * kJoints),
       velocity_(count * kJoints),
       observation_(count * kJoints),
       end_x_(count),
@@ -15,10 +16,13 @@ ArmBatch::ArmBatch(std::size_t count)
   reset();
 }
 
-void ArmBatch::reset() {
+void ArmBatch::reset() { math_ == MathMode::fast ? reset_with<FastMath>() : reset_with<ExactMath>(); }
+
+template <class Math>
+void ArmBatch::reset_with() {
   const auto start = start_angles();
   Posture posture;
-  forward_kinematics(start.data(), posture);
+  forward_kinematics<Math>(start.data(), posture);
   for (std::size_t i = 0; i < size(); ++i) {
     std::copy(start.begin(), start.end(), &angle_[i * kJoints]);
     std::copy(posture.observation.begin(), posture.observation.end(), &observation_[i * kJoints]);
@@ -35,6 +39,11 @@ void ArmBatch::observe(std::size_t i, double* observation) const {
 }
 
 void ArmBatch::step(std::size_t i, const double* actions) {
+  math_ == MathMode::fast ? step_with<FastMath>(i, actions) : step_with<ExactMath>(i, actions);
+}
+
+template <class Math>
+void ArmBatch::step_with(std::size_t i, const double* actions) {
   ++steps_[i];
   constexpr double dt2 = kDt * kDt;
   double* angle = &angle_[i * kJoints];
@@ -43,7 +52,7 @@ void ArmBatch::step(std::size_t i, const double* actions) {
   Posture posture;
   for (int sub = 0; sub < kSubSteps; ++sub) {
     for (int j = 0; j < kJoints; ++j) next[j] = actions[j] / 2 * dt2 + velocity[j] * kDt + angle[j];
-    forward_kinematics(next, posture);
+    forward_kinematics<Math>(next, posture);
     const StopReason reason = check_posture(posture, end_x_[i], end_y_[i], velocity[kJoints - 1]);
     if (reason != StopReason::none) {
       stop_reason_[i] = reason;

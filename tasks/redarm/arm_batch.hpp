@@ -3,13 +3,15 @@
 #include <cstddef>
 #include <vector>
 
+#include "engine/math_mode.hpp"
 #include "tasks/redarm/arm_kinematics.hpp"
 
 namespace serene::redarm {
 
 class ArmBatch {
  public:
-  explicit ArmBatch(std::size_t count);
+  // `math`: the kinematics' sines and cosines.
+  explicit ArmBatch(std::size_t count, MathMode math = MathMode::exact);
 
   std::size_t size() const { return steps_.size(); }
   // Every arm back at the start spiral, at rest, running.
@@ -31,6 +33,12 @@ class ArmBatch {
   const double* angles(std::size_t i) const { return &angle_[i * kJoints]; }
 
  private:
+  template <class Math>
+  void reset_with();
+  template <class Math>
+  void step_with(std::size_t i, const double* actions);
+
+  MathMode math_;
   std::vector<double> angle_;     // N x kJoints
   std::vector<double> velocity_;  // N x kJoints
   std::vector<double> observation_;  // N x kJoints: of the angles, kept from their posture

@@ -16,21 +16,27 @@ const char* stop_reason_name(StopReason reason) {
   return "";
 }
 
+template <class Math>
 void forward_kinematics(const double* angles, Posture& out) {
-  double t = M_PI / 2;
+  // Each loop apart: the divisions vectorise, and FastMath's sines and cosines.
+  for (int i = 0; i < kJoints; ++i) out.observation[i] = joint_observation(angles[i]);
+  double t[kJoints], sine[kJoints], cosine[kJoints];
+  double sum = M_PI / 2;
+  for (int i = 0; i < kJoints; ++i) t[i] = sum += out.observation[i] * M_PI;
+  for (int i = 0; i < kJoints; ++i) Math::sincos(t[i], sine[i], cosine[i]);
   double px = kBaseX, py = kBaseY;
   out.x[0] = px;
   out.y[0] = py;
-  // First apart: its divisions vectorise.
-  for (int i = 0; i < kJoints; ++i) out.observation[i] = joint_observation(angles[i]);
   for (int i = 0; i < kJoints; ++i) {
-    t += out.observation[i] * M_PI;
-    px += kSegmentLength * std::cos(t);
-    py += kSegmentLength * std::sin(t);
+    px += kSegmentLength * cosine[i];
+    py += kSegmentLength * sine[i];
     out.x[i + 1] = px;
     out.y[i + 1] = py;
   }
 }
+
+template void forward_kinematics<ExactMath>(const double* angles, Posture& out);
+template void forward_kinematics<FastMath>(const double* angles, Posture& out);
 
 std::array<double, kJoints> start_angles() {
   const double first = 1.0 * 4 * M_PI / 20;

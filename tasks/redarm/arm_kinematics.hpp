@@ -2,6 +2,7 @@
 // Geometry and legality of one arm posture (docs/spec.md §2.3, tests/data/README.md).
 #include <array>
 
+#include "engine/math_mode.hpp"
 #include "tasks/redarm/redarm_spec.hpp"
 
 namespace serene::redarm {
@@ -23,6 +24,8 @@ struct Posture {
   double end_y() const { return y[kJoints]; }
 };
 
+// Math: the sines and cosines' (engine/math_mode.hpp).
+template <class Math = ExactMath>
 void forward_kinematics(const double* angles, Posture& out);
 
 // Start angles: numpy.linspace(4 pi/20, pi/20, 20).

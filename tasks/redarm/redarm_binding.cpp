@@ -40,6 +40,7 @@ TaskBinding redarm_binding() {
     redarm::RedarmSettings settings;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
+    settings.math = runtime.math;
     settings.reward_mode = own.value<RedarmFlags>().reward_mode;
     settings.reward_areas = own.value<RedarmFlags>().task_file.areas;
     return std::unique_ptr<BatchEvaluator>(new redarm::RedarmEvaluator(settings));

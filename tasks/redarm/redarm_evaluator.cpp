@@ -18,8 +18,8 @@ const NamedValues<RewardMode> kRewardModes = {{"final", RewardMode::final}, {"st
 RedarmEvaluator::RedarmEvaluator(const RedarmSettings& settings)
     : reward_mode_(settings.reward_mode),
       reward_areas_(settings.reward_areas),
-      runner_(kNetwork, {"redarm", settings.episode_steps, settings.threads, kSliceSize},
-              [](std::size_t count) { return std::make_unique<ArmBatch>(count); }),
+      runner_(kNetwork, {"redarm", settings.episode_steps, settings.threads, kSliceSize, BatchHome::per_tile, settings.math},
+              [math = settings.math](std::size_t count) { return std::make_unique<ArmBatch>(count, math); }),
       problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 
 void RedarmEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {

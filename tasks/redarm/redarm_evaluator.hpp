@@ -21,6 +21,7 @@ struct RedarmSettings {
   int episode_steps = kEpisodeSteps;
   RewardMode reward_mode = RewardMode::final;
   int threads = 1;
+  MathMode math = MathMode::exact;
   std::vector<RewardArea> reward_areas = kRewardAreas;  // a task file may move them
 };
 
