@@ -6,8 +6,11 @@
 //
 // Both reduce the argument by a multiple of a constant (ln 2, pi/2) split into
 // two or three parts, the high ones with trailing zero bits so that k times
-// them is exact (Cody and Waite), then sum a Taylor polynomial on the small
-// remainder by Horner's rule. The nearest integer k comes from adding
+// them is exact (Cody and Waite), then sum a polynomial on the small
+// remainder: Chebyshev fits of the function on the remainder's interval (near
+// minimax; mpmath.chebyfit at 80 digits, rounded to double), summed in
+// Estrin's scheme, whose short dependency chains matter where one robot's
+// step waits on the last (HardMaze). The nearest integer k comes from adding
 // 1.5 * 2^52, which leaves k in the low bits of the sum: no conversion to an
 // integer type, which SSE2 lacks for vectors of doubles.
 #include <cstdint>
@@ -47,9 +50,6 @@ inline double clamped_magnitude(double x, double limit) {
 // which the low bits of the sum hold in two's complement.
 constexpr double kRoundingShift = 0x1.8p52;
 
-// 1/k! for the Taylor terms.
-constexpr double inverse_factorial(int k) { return k <= 1 ? 1.0 : inverse_factorial(k - 1) / k; }
-
 }  // namespace detail
 
 // Inputs are clamped to [-708, 708]: exp(-708) is still a normal double,
@@ -65,20 +65,15 @@ inline double exp(double x) {
   const double shifted = x * kLog2e + kRoundingShift;
   const double k = shifted - kRoundingShift;
   const double r = (x - k * kLn2High) - k * kLn2Low;  // |r| <= ln 2 / 2 (and a rounding)
-  // e^r by its Taylor series to r^12: the first term left out, r^13/13!, is below 2e-16 e^r.
-  double p = inverse_factorial(12);
-  p = p * r + inverse_factorial(11);
-  p = p * r + inverse_factorial(10);
-  p = p * r + inverse_factorial(9);
-  p = p * r + inverse_factorial(8);
-  p = p * r + inverse_factorial(7);
-  p = p * r + inverse_factorial(6);
-  p = p * r + inverse_factorial(5);
-  p = p * r + inverse_factorial(4);
-  p = p * r + inverse_factorial(3);
-  p = p * r + inverse_factorial(2);
-  p = p * r + 1.0;
-  p = p * r + 1.0;
+  // e^r to degree 11: the fit is within 3.2e-18 of it on |r| <= ln 2 / 2.
+  const double r2 = r * r, r4 = r2 * r2;
+  const double p01 = 1.0 + r;
+  const double p23 = 0x1.0000000000011p-1 + 0x1.555555555555ap-3 * r;
+  const double p45 = 0x1.555555554f0cfp-5 + 0x1.111111110f225p-7 * r;
+  const double p67 = 0x1.6c16c187fbe02p-10 + 0x1.a01a01b14378fp-13 * r;
+  const double p89 = 0x1.a01991ac8730ap-16 + 0x1.71ddf5749d126p-19 * r;
+  const double p1011 = 0x1.28b4057f44145p-22 + 0x1.af631d0059becp-26 * r;
+  const double p = (p01 + p23 * r2) + r4 * ((p45 + p67 * r2) + r4 * (p89 + p1011 * r2));
   // 2^k: k + 1023 in the exponent field (k in -1021..1021 after the clamp).
   const double two_to_k = from_bits((bits_of(shifted) + 1023) << 52);
   return p * two_to_k;
@@ -99,25 +94,17 @@ inline void sincos(double x, double& sine, double& cosine) {
   const double k = shifted - kRoundingShift;
   const double r = ((x - k * kHalfPi1) - k * kHalfPi2) - k * kHalfPi3;
   const double r2 = r * r;
-  // Taylor series to r^15 and r^16: the first terms left out, (pi/4)^17/17!
-  // and (pi/4)^18/18!, are below 1e-16.
-  double s = -inverse_factorial(15);
-  s = s * r2 + inverse_factorial(13);
-  s = s * r2 - inverse_factorial(11);
-  s = s * r2 + inverse_factorial(9);
-  s = s * r2 - inverse_factorial(7);
-  s = s * r2 + inverse_factorial(5);
-  s = s * r2 - inverse_factorial(3);
-  s = s * r2 * r + r;
-  double c = inverse_factorial(16);
-  c = c * r2 - inverse_factorial(14);
-  c = c * r2 + inverse_factorial(12);
-  c = c * r2 - inverse_factorial(10);
-  c = c * r2 + inverse_factorial(8);
-  c = c * r2 - inverse_factorial(6);
-  c = c * r2 + inverse_factorial(4);
-  c = c * r2 - inverse_factorial(2);
-  c = c * r2 + 1.0;
+  // sin r = r + r^3 P(r^2), cos r = 1 - r^2/2 + r^4 Q(r^2), P and Q of degree
+  // 5: within 1e-17 and 5e-19 of them on |r| <= pi/4.
+  const double r4 = r2 * r2;
+  const double sin_poly = (-0x1.5555555555555p-3 + 0x1.1111111110bb2p-7 * r2) +
+                          r4 * ((-0x1.a01a019e83aaep-13 + 0x1.71de37968a100p-19 * r2) +
+                                r4 * (-0x1.ae600b02b6262p-26 + 0x1.5e0b19f8b1451p-33 * r2));
+  const double cos_poly = (0x1.5555555555555p-5 - 0x1.6c16c16c16967p-10 * r2) +
+                          r4 * ((0x1.a01a019f4eb01p-16 - 0x1.27e4fa17da09ep-22 * r2) +
+                                r4 * (0x1.1eeb68e93b64cp-29 - 0x1.907da367a37cbp-37 * r2));
+  const double s = r + (r * r2) * sin_poly;
+  const double c = (1.0 - 0.5 * r2) + r4 * cos_poly;
   // Quadrant q: sin x = s, c, -s, -c and cos x = c, -s, -c, s for q = 0..3.
   const std::uint64_t q = bits_of(shifted);
   const std::uint64_t swap = 0 - (q & 1);  // all ones in the odd quadrants

@@ -32,12 +32,11 @@ struct ExactMath {
 struct FastMath {
   static double exp(double x) { return fast_math::exp(x); }
   static void sincos(double x, double& sine, double& cosine) { fast_math::sincos(x, sine, cosine); }
-  // In double, rounded once to float.
+  // The C library's float sinf and cosf: cheaper than ours in double on
+  // HardMaze's lasers, whose walks wait on them (bench/README.md).
   static void sincos(float x, float& sine, float& cosine) {
-    double s, c;
-    fast_math::sincos(x, s, c);
-    sine = static_cast<float>(s);
-    cosine = static_cast<float>(c);
+    sine = std::sin(x);
+    cosine = std::cos(x);
   }
 };
 

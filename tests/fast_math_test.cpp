@@ -1,7 +1,7 @@
 // --math fast's exp, sin and cos (engine/fast_math.hpp) against the C
 // library's over the ranges the tasks use, with bounds a few ulps wide: a
-// wrong or missing Taylor term, or a wrong part of ln 2 or pi/2, is off by
-// 1e-9 or more. And the sigmoid built on exp saturates at any finite input.
+// wrong coefficient, a term left out or a wrong part of ln 2 or pi/2 is off
+// by 1e-12 or more. And the sigmoid built on exp saturates at any finite input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,19 +80,6 @@ TEST(FastMath, SinAndCosAreWithinAnUlpOfOneOverTheTasksAngles) {
     fast_math::sincos(x, s, c);
     EXPECT_NEAR(s, std::sin(x), 2 * kUlp) << q;
     EXPECT_NEAR(c, std::cos(x), 2 * kUlp) << q;
-  }
-}
-
-TEST(FastMath, FloatSinAndCosAreWithinAFloatUlpOfTheCLibrarys) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<float> angle(-7.0f, 7.0f);
-  const float ulp = std::numeric_limits<float>::epsilon();
-  for (int n = 0; n < 200000; ++n) {
-    const float x = angle(rng);
-    float s, c;
-    FastMath::sincos(x, s, c);
-    EXPECT_LE(std::fabs(s - std::sin(x)), ulp) << x;
-    EXPECT_LE(std::fabs(c - std::cos(x)), ulp) << x;
   }
 }
 
