@@ -128,6 +128,17 @@ TEST_F(CampaignBinary, RecordedGridIsEnforcedAndExtendedOnlyOnRequest) {
   EXPECT_EQ(run(two_seeds).exit_code, 0);
 }
 
+TEST_F(CampaignBinary, RunFlagsReachEveryRunsConfigJson) {
+  const Result result = run("--tasks redarm,hardmaze --algos rnd --seeds 1 --budget 40 --out " + out("c") +
+                            " -- --math fast --episode-steps 20");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* task : {"redarm", "hardmaze"}) {
+    const auto config = nlohmann::json::parse(slurp(dir_ / "c" / task / "rnd" / "seed_1" / "config.json"));
+    EXPECT_EQ(config.at("math"), "fast") << task;
+    EXPECT_EQ(config.at("episode_steps"), 20) << task;
+  }
+}
+
 TEST_F(CampaignBinary, FailedRunStopsTheCampaignWithItsError) {
   const std::string grid = "--tasks redarm --algos ns --seeds 1-3 --budget 1000 --threads 1 --out " + out("c");
   ASSERT_EQ(run(grid).exit_code, 0);
@@ -149,6 +160,7 @@ TEST_F(CampaignBinary, BadRunFlagsAreRefusedBeforeCampaignJsonRecordsThem) {
   expect_error(grid + " -- --bogus", "run flags after --, for task redarm: The following argument was not expected: --bogus");
   expect_error(grid + " -- --episode-steps 0", "run flags after --, for task redarm: --episode-steps");
   expect_error(grid + " -- --help", "--help is not a run flag");
+  expect_error(grid + " -- --math slow", "run flags after --, for task redarm: --math: slow not in {exact,fast}");
   expect_error("--tasks hardmaze --algos ns --seeds 1 --budget 300 --out " + out("c") + " -- --map " +
                    (dir_ / "no_such.pbm").string(),
                "run flags after --, for task hardmaze: ");
