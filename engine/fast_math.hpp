@@ -1,7 +1,7 @@
 #pragma once
 // exp, sin and cos of our own for --math fast (engine/math_mode.hpp): not the
 // C library's bits, a few units in the last place from the true values (the
-// bounds are tested in tests/test_fast_math.cpp), and inline and free of
+// bounds are tested in tests/fast_math_test.cpp), and inline and free of
 // branches and tables, so that loops over many values vectorise.
 //
 // Both reduce the argument by a multiple of a constant (ln 2, pi/2) split into

@@ -3,8 +3,8 @@
 // library's, as docs/spec.md §1 fixes them (exact, the default), or the
 // project's own inline ones (fast: engine/fast_math.hpp), which give other
 // results. Code that calls them is a template on one of the two policies
-// below, instantiated for both and chosen once a batch, so that the exact
-// path is the code it always was.
+// below, instantiated for both and chosen once a controller or step call, so
+// that the exact path is the code it always was.
 #include <cmath>
 
 #include "engine/fast_math.hpp"
