@@ -368,7 +368,9 @@ TEST(ExactDivisor, ExactUpToItsBoundAtTheQuotientsEdges) {
     for (int probe = 0; probe < 200; ++probe) {
       const std::uint64_t q = random.below(limit / d + 1);
       for (std::uint64_t n : {q * d, q * d + d - 1, q * d - (q > 0)})
-        if (n <= limit) ASSERT_EQ(divisor.divide(static_cast<std::uint32_t>(n)), n / d) << n << " / " << d;
+        if (n <= limit) {
+          ASSERT_EQ(divisor.divide(static_cast<std::uint32_t>(n)), n / d) << n << " / " << d;
+        }
     }
     ASSERT_EQ(divisor.divide(static_cast<std::uint32_t>(limit)), limit / d) << limit << " / " << d;
   }

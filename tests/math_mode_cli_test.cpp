@@ -59,7 +59,9 @@ TEST_P(MathModeBinary, FastReplaysAreThreadIndependentAndDifferFromExact) {
   EXPECT_EQ(replay(genomes, "--threads 1 --math exact", "exact1.csv"), exact);
   const std::string fast = replay(genomes, "--threads 1 --math fast", "fast1.csv");
   EXPECT_EQ(replay(genomes, "--threads 2 --math fast", "fast2.csv"), fast);
-  if (GetParam().outcomes_differ) EXPECT_NE(fast, exact);
+  if (GetParam().outcomes_differ) {
+    EXPECT_NE(fast, exact);
+  }
 }
 
 TEST_P(MathModeBinary, ConfigJsonRecordsOnlyTheFastMode) {
