@@ -34,10 +34,7 @@ struct FastMath {
   static void sincos(double x, double& sine, double& cosine) { fast_math::sincos(x, sine, cosine); }
   // The C library's float sinf and cosf: cheaper than ours in double on
   // HardMaze's lasers, whose walks wait on them (bench/README.md).
-  static void sincos(float x, float& sine, float& cosine) {
-    sine = std::sin(x);
-    cosine = std::cos(x);
-  }
+  static void sincos(float x, float& sine, float& cosine) { ExactMath::sincos(x, sine, cosine); }
 };
 
 }  // namespace serene
