@@ -7,16 +7,17 @@
 // Markdown row per set and backend, then how far apart the two backends put
 // the same genome's ball. --math sets the SoA backend's (Box2D, the
 // reference, stays exact).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "algorithms/bindings/named_option.hpp"
 #include "algorithms/genome_ops.hpp"
 #include "engine/random.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
@@ -99,18 +100,20 @@ int main(int argc, char** argv) {
   int threads = 2;
   std::string golden = SERENE_CURLING_GOLDEN;
   MathMode soa_math = MathMode::exact;
-  for (int a = 1; a + 1 < argc; a += 2) {
-    const std::string flag = argv[a];
-    if (flag == "--random") random_count = std::strtoul(argv[a + 1], nullptr, 10);
-    else if (flag == "--seed") seed = static_cast<unsigned>(std::strtoul(argv[a + 1], nullptr, 10));
-    else if (flag == "--threads") threads = std::atoi(argv[a + 1]);
-    else if (flag == "--golden") golden = argv[a + 1];
-    else if (flag == "--math" && std::string(argv[a + 1]) == "fast") soa_math = MathMode::fast;
-    else if (flag == "--math" && std::string(argv[a + 1]) == "exact") soa_math = MathMode::exact;
-    else {
-      std::fprintf(stderr, "curling_agreement: error: unknown flag %s\n", argv[a]);
-      return 2;
-    }
+  CLI::App app{"curling_agreement: the SoA backend against Box2D on the final ball positions"};
+  app.add_option("--random", random_count, "Random genomes of each spread")->capture_default_str();
+  app.add_option("--seed", seed, "Seed of the random genomes")->capture_default_str();
+  app.add_option("--threads", threads, "Threads")->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_option("--golden", golden, "Golden file whose genomes come first")->capture_default_str();
+  add_named_option(app, "--math", soa_math, kMathModes, "The SoA backend's exp and sincos (Box2D stays exact)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::ParseError& error) {  // one line and exit code 2, as the task binaries
+    std::fprintf(stderr, "curling_agreement: error: %s\n", error.what());
+    return 2;
   }
   try {
     std::printf("| genomes | count | backend | rewarded area 0 | rewarded area 1 | coverage | untouched | against a wall | episodes/s |\n");

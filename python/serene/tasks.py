@@ -3,8 +3,9 @@
 A task's settings are its binary's flags as keywords (``--reward-mode stop`` is
 ``reward_mode="stop"``); a setting left out keeps the binary's default. Every task
 also takes ``threads`` (default: all cores; results do not depend on it),
-``episode_steps`` (default: the task's) and ``seed`` (the binary's ``--seed``, for
-tasks with random draws of their own: the ant's reset noise).
+``episode_steps`` (default: the task's), ``seed`` (the binary's ``--seed``, for
+tasks with random draws of their own: the ant's reset noise) and ``math`` (the
+binary's ``--math``: "exact", the default, or the inexact "fast").
 """
 import json
 import os
@@ -22,14 +23,14 @@ class Task:
     name = ""
 
     def __init__(self, *, threads: Optional[int] = None, episode_steps: Optional[int] = None,
-                 seed: int = _core.default_seed, **settings: Any):
+                 seed: int = _core.default_seed, math: str = "exact", **settings: Any):
         if seed < 0:
             raise ValueError("seed must not be negative")
         if episode_steps is not None and episode_steps < 1:
             raise ValueError("episode_steps must be at least 1 (got %d)" % episode_steps)
         self.threads = threads if threads is not None else min(os.cpu_count() or 1, _core.max_threads)
         given = {key: value for key, value in settings.items() if value is not None}
-        self._task = _core.Task(self.name, self.threads, episode_steps or 0, seed, given)
+        self._task = _core.Task(self.name, self.threads, episode_steps or 0, seed, math, given)
         genome_size, bd_bounds, reward_areas = self._task.problem
         self.problem = Problem(genome_size, bd_bounds, reward_areas)
 

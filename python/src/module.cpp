@@ -57,15 +57,17 @@ py::tuple problem_tuple(const ProblemInfo& problem) {
 // depend on it); evaluations run one at a time, without the GIL.
 class PythonTask {
  public:
-  // episode_steps 0: the task's default.
-  PythonTask(const std::string& name, int threads, int episode_steps, std::uint64_t seed, const py::dict& settings)
+  // episode_steps 0: the task's default; math: "exact" or "fast" (--math).
+  PythonTask(const std::string& name, int threads, int episode_steps, std::uint64_t seed, const std::string& math,
+             const py::dict& settings)
       : binding_(make_task_binding(name)) {
     CLI::App app;
     binding_.add_options(app, own_);
     const std::vector<std::string> accepted =
         flags_registered_by([&](CLI::App& scratch) { binding_.add_options(scratch, own_); });
     parse_flag_settings(app, accepted, flag_settings(settings), name);
-    runtime_ = TaskRuntime{threads, episode_steps > 0 ? episode_steps : binding_.default_episode_steps, seed};
+    runtime_ = TaskRuntime{threads, episode_steps > 0 ? episode_steps : binding_.default_episode_steps, seed,
+                           value_named(kMathModes, math, "math")};
     default_ = &evaluator(threads);
   }
 
@@ -230,8 +232,9 @@ PYBIND11_MODULE(_core, module) {
   module.attr("max_threads") = kMaxThreads;
 
   py::class_<PythonTask>(module, "Task")
-      .def(py::init<const std::string&, int, int, std::uint64_t, const py::dict&>(), py::arg("name"),
-           py::arg("threads"), py::arg("episode_steps"), py::arg("seed"), py::arg("settings"))
+      .def(py::init<const std::string&, int, int, std::uint64_t, const std::string&, const py::dict&>(),
+           py::arg("name"), py::arg("threads"), py::arg("episode_steps"), py::arg("seed"), py::arg("math"),
+           py::arg("settings"))
       .def_property_readonly("problem", &PythonTask::problem)
       .def_property_readonly("state_columns", &PythonTask::state_columns)
       .def_property_readonly("settings_json", &PythonTask::settings_json)

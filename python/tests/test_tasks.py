@@ -16,6 +16,9 @@ TASKS = [
     ("hardmaze", serene.tasks.HardMaze, {}),
     ("curling", serene.tasks.Curling, {}),
     ("curling", serene.tasks.Curling, {"backend": "box2d"}),
+    ("redarm", serene.tasks.RedundantArm, {"math": "fast"}),
+    ("hardmaze", serene.tasks.HardMaze, {"math": "fast"}),
+    ("curling", serene.tasks.Curling, {"math": "fast"}),
     pytest.param("antmaze", serene.tasks.AntMaze, {"episode_steps": 100}, marks=requires_task("antmaze")),
 ]
 
@@ -48,6 +51,14 @@ def test_results_do_not_depend_on_threads(arm):
     one, two = arm.evaluate(genomes, threads=1), arm.evaluate(genomes, threads=2)
     for name in ("bd", "reward", "area", "stop_step"):
         assert np.array_equal(getattr(one, name), getattr(two, name))
+
+
+def test_math_fast_is_the_projects_inexact_functions_not_the_c_librarys():
+    genomes = random_genomes(serene.tasks.RedundantArm().problem, 200, seed=5)
+    exact = serene.tasks.RedundantArm(threads=1).evaluate(genomes)
+    fast = serene.tasks.RedundantArm(threads=1, math="fast").evaluate(genomes)
+    assert not np.array_equal(exact.bd, fast.bd)  # the arm's double state keeps the last ulps
+    assert np.max(np.abs(exact.bd - fast.bd)) < 1e-9
 
 
 def test_problem_gives_genome_size_bd_bounds_and_reward_areas(tmp_path):
@@ -91,6 +102,8 @@ def test_bad_settings_are_a_value_error_naming_them():
         serene.tasks.RedundantArm(threads=0)
     with pytest.raises(ValueError, match="threads must be in 1..256"):
         serene.tasks.RedundantArm(threads=1).evaluate(np.zeros((1, 228)), threads=300)
+    with pytest.raises(ValueError, match=re.escape("unknown math 'quick' (expected exact, fast)")):
+        serene.tasks.HardMaze(math="quick")
     with pytest.raises(ValueError, match="episode_steps must be at least 1"):
         serene.tasks.RedundantArm(episode_steps=0)
     with pytest.raises(ValueError, match="cannot|open|read"):
