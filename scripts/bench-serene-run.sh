@@ -24,15 +24,18 @@ mkdir -p "$out_dir"
 times=$(mktemp)
 lines=$(mktemp)
 trap 'rm -f "$times" "$lines"' EXIT
+TIMEFORMAT='%R %U %S'  # bash's own `time`: wall, user and system seconds
 for ((round = 1; round <= rounds; ++round)); do
   for ((s = 1; s <= $#; ++s)); do
     setting=${!s}
+    # The binary's own stderr stays on the terminal; only the timing goes to $times.
     # shellcheck disable=SC2086  # a setting is several flags
-    /usr/bin/time -o "$times" -f '%e %U %S' "$binary" --algo serene --budget "$budget" --seed 1 --threads 2 \
-      --quiet --overwrite --out "$out_dir/setting_$s" $setting
+    { time "$binary" --algo serene --budget "$budget" --seed 1 --threads 2 \
+      --quiet --overwrite --out "$out_dir/setting_$s" $setting 2>&3; } 3>&2 2> "$times"
     read -r wall user system < "$times"
-    printf 'setting %d [%s]  round %d  wall %s s  cpu %.2f s  load %s\n' "$s" "$setting" "$round" "$wall" \
-      "$(echo "$user + $system" | bc)" "$(cut -d' ' -f1 /proc/loadavg)" | tee -a "$lines"
+    cpu=$(awk -v user="$user" -v sys="$system" 'BEGIN { printf "%.2f", user + sys }')
+    printf 'setting %d [%s]  round %d  wall %s s  cpu %s s  load %s\n' "$s" "$setting" "$round" "$wall" "$cpu" \
+      "$(cut -d' ' -f1 /proc/loadavg)" | tee -a "$lines"
   done
 done
 sort -s -k2,2n "$lines" | awk '
