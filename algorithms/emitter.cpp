@@ -121,14 +121,6 @@ void Emitter::pick(double ancestor_novelty) {
   record_.stage = EmitterStage::running;
 }
 
-void Emitter::step(Random& random, EvaluationBudget& budget, PolicySet& reward_archive,
-                   const std::function<double(const double* bd)>& novelty) {
-  if (budget.exhausted()) throw std::logic_error("an emitter step with no budget left");
-  draw_children(random, budget.remaining());
-  budget.evaluate(offspring_);
-  absorb_offspring(random, reward_archive, novelty);
-}
-
 std::size_t Emitter::draw_children(Random& random, long limit) {
   expect(EmitterStage::running, "step");
   const std::size_t count =
@@ -146,11 +138,6 @@ void Emitter::absorb_children(Random& random, const PolicySet& batch, std::size_
   PolicySet children(batch.genome_size());
   for (std::size_t c = 0; c < count; ++c) children.append(batch, first + c);
   offspring_ = std::move(children);
-  absorb_offspring(random, reward_archive, novelty);
-}
-
-void Emitter::absorb_offspring(Random& random, PolicySet& reward_archive,
-                               const std::function<double(const double* bd)>& novelty) {
   archive_rewarded(offspring_, reward_archive);
   for (std::size_t c = 0; c < offspring_.size(); ++c)
     if (novelty(offspring_.bd(c)) > record_.ancestor_novelty) offer_novelty_candidate(random, offspring_, c);

@@ -78,19 +78,15 @@ class Emitter {
   // reference set of this phase (the released code takes it at every pick;
   // the paper does not say when).
   void pick(double ancestor_novelty);
-  // One generation (running): every member makes m children (cut to the
-  // remaining budget), the best M_E of members and children by reward
-  // survive. Children whose reward beats the best so far join
-  // `reward_archive`; children more novel than eta_i by `novelty` are
-  // candidates for the novelty archive.
-  void step(Random& random, EvaluationBudget& budget, PolicySet& reward_archive,
-            const std::function<double(const double* bd)>& novelty);
-  // The same generation in two halves, so that several emitters' children
-  // can share one batch (--parallel-emitters). First the children, at most
-  // `limit` of them, into offspring()'s genomes; returns how many.
+  // One generation (running) in two halves, so that several emitters'
+  // children can share one evaluated batch (--parallel-emitters). First
+  // every member makes m children, at most `limit` of them, into
+  // offspring()'s genomes; returns how many.
   std::size_t draw_children(Random& random, long limit);
-  // Then, with `batch` holding them evaluated from row `first` on, the rest
-  // of step().
+  // Then, with `batch` holding them evaluated from row `first` on: the best
+  // M_E of members and children by reward survive; children whose reward
+  // beats the best so far join `reward_archive`; children more novel than
+  // eta_i by `novelty` are candidates for the novelty archive.
   void absorb_children(Random& random, const PolicySet& batch, std::size_t first, PolicySet& reward_archive,
                        const std::function<double(const double* bd)>& novelty);
   bool stagnated() const;
@@ -113,9 +109,6 @@ class Emitter {
 
  private:
   void expect(EmitterStage stage, const char* action) const;
-  // What a generation does once offspring_ is evaluated.
-  void absorb_offspring(Random& random, PolicySet& reward_archive,
-                        const std::function<double(const double* bd)>& novelty);
   // Survivor selection after the children are evaluated, and the generation's records.
   void select_survivors();
   void record_generation(const PolicySet& evaluated);

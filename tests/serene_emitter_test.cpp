@@ -5,11 +5,13 @@
 #include <algorithm>
 
 #include "algorithms/emitter.hpp"
+#include "support/emitter_generation.hpp"
 #include "support/toy_task.hpp"
 
 namespace serene {
 namespace {
 
+using serene::testing::run_emitter_generation;
 using serene::testing::ToyTask;
 
 constexpr std::size_t kGenes = 4;
@@ -90,7 +92,7 @@ TEST(Emitter, StepKeepsTheBestAndFeedsTheArchives) {
   PolicySet reward_archive(kGenes);
   emitter.bootstrap(random, budget, reward_archive);
   ASSERT_EQ(emitter.stage(), EmitterStage::buffered);
-  EXPECT_THROW(emitter.step(random, budget, reward_archive, {}), std::logic_error);  // not picked yet
+  EXPECT_THROW(emitter.draw_children(random, budget.remaining()), std::logic_error);  // not picked yet
   emitter.pick(eta);
   EXPECT_EQ(emitter.record().ancestor_novelty, eta);
 
@@ -100,7 +102,7 @@ TEST(Emitter, StepKeepsTheBestAndFeedsTheArchives) {
     const PolicySet parents = emitter.population();
     const double best_before = emitter.best_reward();
     const std::size_t archived_before = reward_archive.size();
-    emitter.step(random, budget, reward_archive, novelty);
+    run_emitter_generation(emitter, random, budget, reward_archive, novelty);
     const PolicySet& children = emitter.offspring();
     ASSERT_EQ(children.size(), 12u);
     // Exactly the children that beat the best so far join the reward archive.
@@ -155,7 +157,7 @@ TEST(Emitter, NoveltySampleIsUniformOverTheCandidates) {
     for (int generation = 0; generation < 50; ++generation) {
       const long next = budget.used();
       // Children 0, 4 and 8 of each step are the candidates.
-      emitter.step(random, budget, rewards, [index = next](const double*) mutable { return index++ % 4 == 0 ? 1.0 : 0.0; });
+      run_emitter_generation(emitter, random, budget, rewards, [index = next](const double*) mutable { return index++ % 4 == 0 ? 1.0 : 0.0; });
       if (first < 0) first = next;
       last = budget.used() - 1;
     }

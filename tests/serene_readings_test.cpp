@@ -11,6 +11,7 @@
 #include "algorithms/emitter.hpp"
 #include "algorithms/novelty_search.hpp"
 #include "algorithms/serene.hpp"
+#include "support/emitter_generation.hpp"
 #include "support/toy_task.hpp"
 
 namespace serene {
@@ -70,7 +71,7 @@ struct BootstrappedEmitter {
     emitter.bootstrap(random, budget, reward_archive);
   }
   void steps(int count) {
-    for (int s = 0; s < count; ++s) emitter.step(random, budget, reward_archive, kNeverNovel);
+    for (int s = 0; s < count; ++s) testing::run_emitter_generation(emitter, random, budget, reward_archive, kNeverNovel);
   }
 
   ScriptedTask task;
