@@ -7,7 +7,12 @@ files and, once finished, summary.json (docs/cli.md, "Run folder").
 import csv
 import json
 import os
+import re
 import statistics
+
+# An archive's gene columns, g0..g<P-1>: the scripts read only the BD, reward and area, and
+# a 500 000-evaluation campaign's archives hold about 10^8 genes.
+GENE_COLUMN = re.compile(r"g\d+$")
 
 
 def read_json(path):
@@ -15,9 +20,19 @@ def read_json(path):
         return json.load(f)
 
 
-def read_csv(path):
+def read_csv(path, skip=None):
+    """The rows of a CSV file as dicts, without the columns whose name matches `skip`."""
     with open(path) as f:
-        return list(csv.DictReader(f))
+        reader = csv.reader(f)
+        header = next(reader, [])
+        kept = [(i, name) for i, name in enumerate(header) if not (skip and skip.match(name))]
+        rows = []
+        for row in reader:
+            if len(row) != len(header):
+                raise ValueError("%s, line %d: %d cells where the header has %d"
+                                 % (path, reader.line_num, len(row), len(header)))
+            rows.append({name: row[i] for i, name in kept})
+        return rows
 
 
 def read_run(path):
@@ -26,7 +41,7 @@ def read_run(path):
     archives = {}
     for name in sorted(os.listdir(path)):
         if name.endswith("_archive.csv"):
-            archives[name[: -len(".csv")]] = read_csv(os.path.join(path, name))
+            archives[name[: -len(".csv")]] = read_csv(os.path.join(path, name), skip=GENE_COLUMN)
     summary_path = os.path.join(path, "summary.json")
     return {
         "path": path,
