@@ -14,7 +14,7 @@ CmaMe::CmaMe(const AlgorithmSettings& settings, const MapElitesSettings& map_eli
       genome_size_(genome_size),
       random_(settings.seed),
       batch_(genome_size),
-      elites_(genome_size) {
+      no_elites_(genome_size) {
   if (map_elites.initial < 1) throw std::invalid_argument("CMA-ME needs at least 1 initial genome");
   if (cma_me.emitters < 1) throw std::invalid_argument("CMA-ME needs at least 1 emitter");
   emitters_.assign(cma_me.emitters, OptimizingEmitter(genome_size, cma_me.population, cma_me.sigma0, cma_me.ranking));
@@ -46,7 +46,6 @@ void CmaMe::run(EvaluationBudget& budget) {
       emitters_[e].start(grid_->random_elite(random_));
     }
   }
-  elites_ = grid_->elites();
 }
 
 const GridArchive& CmaMe::grid() const {
@@ -57,7 +56,7 @@ const GridArchive& CmaMe::grid() const {
 std::vector<NamedValue> CmaMe::summary() const {
   long total = 0;
   for (const auto& [reason, count] : restarts_) total += count;
-  std::vector<NamedValue> values = {{"elites", static_cast<double>(elites_.size())},
+  std::vector<NamedValue> values = {{"elites", static_cast<double>(grid_ ? grid_->size() : 0)},
                                     {"generations", static_cast<double>(generations_)},
                                     {"restarts", static_cast<double>(total)}};
   for (const auto& [reason, count] : restarts_) values.push_back({"restarts_" + reason, static_cast<double>(count)});

@@ -24,8 +24,11 @@ class CmaMe : public Algorithm {
         std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;
-  // "elite_archive": the grid's elites in cell order (empty before run).
-  std::vector<NamedArchive> archives() const override { return {{"elite_archive", &elites_}}; }
+  // "elite_archive": the grid's elites in cell order, at every moment of the
+  // run (empty before it).
+  std::vector<NamedArchive> archives() const override {
+    return {{"elite_archive", grid_ ? &grid_->elites() : &no_elites_}};
+  }
   // elites, restarts, and restarts_<reason> for each reason met.
   std::vector<NamedValue> summary() const override;
 
@@ -43,7 +46,7 @@ class CmaMe : public Algorithm {
   std::optional<GridArchive> grid_;
   std::vector<OptimizingEmitter> emitters_;
   PolicySet batch_;
-  PolicySet elites_;
+  PolicySet no_elites_;  // the archive before run()
   std::map<std::string, long> restarts_;
   long generations_ = 0;  // whole generations, every emitter told
 };

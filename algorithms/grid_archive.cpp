@@ -8,7 +8,8 @@ GridArchive::GridArchive(const ProblemInfo& problem)
     : grid_(problem),
       cells_(problem.genome_size),
       occupied_(grid_.cell_count(), 0),
-      batch_best_(grid_.cell_count(), -1) {
+      batch_best_(grid_.cell_count(), -1),
+      elites_(problem.genome_size) {
   const std::size_t cells = grid_.cell_count();
   cells_.genomes.resize(cells, problem.genome_size);
   cells_.outcomes.bd_dims = problem.bd_dims();
@@ -19,6 +20,7 @@ GridArchive::GridArchive(const ProblemInfo& problem)
 std::vector<Insertion> GridArchive::insert(const PolicySet& batch) {
   if (batch.genome_size() != cells_.genome_size() || batch.outcomes.bd_dims != cells_.outcomes.bd_dims)
     throw std::invalid_argument("grid archive: batch genome size or BD dimensions differ from the archive's");
+  elites_current_ = false;
   std::vector<Insertion> result(batch.size(), Insertion::rejected);
   std::vector<std::size_t> cells(batch.size());
   std::vector<std::size_t> touched;  // cells the batch reaches, in batch order
@@ -59,11 +61,14 @@ const double* GridArchive::random_elite(Random& random) const {
   return cells_.genomes.row(filled_[random.below(filled_.size())]);
 }
 
-PolicySet GridArchive::elites() const {
-  PolicySet result(cells_.genome_size());
-  for (std::size_t cell = 0; cell < cell_count(); ++cell)
-    if (occupied(cell)) result.append(cells_, cell);
-  return result;
+const PolicySet& GridArchive::elites() const {
+  if (!elites_current_) {
+    elites_ = PolicySet(cells_.genome_size());
+    for (std::size_t cell = 0; cell < cell_count(); ++cell)
+      if (occupied(cell)) elites_.append(cells_, cell);
+    elites_current_ = true;
+  }
+  return elites_;
 }
 
 }  // namespace serene

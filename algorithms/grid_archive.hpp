@@ -39,8 +39,10 @@ class GridArchive {
   const PolicySet& cells() const { return cells_; }
   // The genome of an elite drawn uniformly among the occupied cells.
   const double* random_elite(Random& random) const;
-  // The elites, in cell order.
-  PolicySet elites() const;
+  // The elites, in cell order, as of the last insert. Rebuilt when first
+  // read after an insert: a run reads them at each metrics row, not at
+  // each batch.
+  const PolicySet& elites() const;
 
  private:
   BdGrid grid_;
@@ -48,6 +50,8 @@ class GridArchive {
   std::vector<std::uint8_t> occupied_;
   std::vector<std::size_t> filled_;       // occupied cells, in the order they were filled
   std::vector<long> batch_best_;          // scratch: batch row of each cell's best, -1 for none
+  mutable PolicySet elites_;
+  mutable bool elites_current_ = false;
 };
 
 }  // namespace serene

@@ -22,7 +22,7 @@ MapElites::MapElites(const AlgorithmSettings& settings, const MapElitesSettings&
       genome_size_(genome_size),
       random_(settings.seed),
       batch_(genome_size),
-      elites_(genome_size) {
+      no_elites_(genome_size) {
   if (map_elites.initial < 1 || map_elites.batch < 1)
     throw std::invalid_argument("MAP-Elites needs at least 1 initial genome and batches of at least 1 child");
 }
@@ -40,7 +40,6 @@ void MapElites::run(EvaluationBudget& budget) {
     budget.evaluate(batch_);
     grid_->insert(batch_);
   }
-  elites_ = grid_->elites();
 }
 
 const GridArchive& MapElites::grid() const {
@@ -49,7 +48,7 @@ const GridArchive& MapElites::grid() const {
 }
 
 std::vector<NamedValue> MapElites::summary() const {
-  return {{"elites", static_cast<double>(elites_.size())}};
+  return {{"elites", static_cast<double>(grid_ ? grid_->size() : 0)}};
 }
 
 }  // namespace serene

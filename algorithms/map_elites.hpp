@@ -16,8 +16,11 @@ class MapElites : public Algorithm {
   MapElites(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;
-  // "elite_archive": the grid's elites in cell order (empty before run).
-  std::vector<NamedArchive> archives() const override { return {{"elite_archive", &elites_}}; }
+  // "elite_archive": the grid's elites in cell order, at every moment of the
+  // run (empty before it).
+  std::vector<NamedArchive> archives() const override {
+    return {{"elite_archive", grid_ ? &grid_->elites() : &no_elites_}};
+  }
   std::vector<NamedValue> summary() const override;
 
   // The grid, once run() has built it over the task's BD bounds.
@@ -30,7 +33,7 @@ class MapElites : public Algorithm {
   Random random_;
   std::optional<GridArchive> grid_;
   PolicySet batch_;
-  PolicySet elites_;
+  PolicySet no_elites_;  // the archive before run()
 };
 
 // Evaluates up to `count` random N(0, 1) genomes (clipped), as the budget
