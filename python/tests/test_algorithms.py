@@ -198,6 +198,9 @@ def test_archives_and_metrics_between_batches():
     search.tell(point_robot(search.ask()))
     assert search.metrics["evaluations"] == search.evaluations == 100
     assert search.metrics["evals_exploration"] + sum(search.metrics["evals_area"]) == 100
+    # The grid as it stands after the told batch, not only once the run ends.
+    elites = search.archives["elites"]
+    assert 0 < len(elites) <= 100 and set(elites.evaluation) <= set(range(100))
 
 
 def run_python(code):
