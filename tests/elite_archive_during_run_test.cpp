@@ -20,6 +20,14 @@ namespace {
 using serene::testing::RecordingTask;
 using serene::testing::ToyTask;
 
+// The evaluation of each cell's elite, in cell order, after every evaluation `recorded` holds.
+std::vector<long> expected_elite_evaluations(const RecordingTask& recorded, const BdGrid& cells) {
+  std::vector<long> evaluations;
+  for (const auto& [cell, evaluation] : serene::testing::expected_elites(recorded, cells))
+    evaluations.push_back(evaluation);
+  return evaluations;
+}
+
 // Before each batch, checks that `archive()` holds exactly the elites of the
 // evaluations so far, one per cell, in cell order.
 class ChecksTheArchiveBeforeEachBatch : public BatchEvaluator {
@@ -28,9 +36,7 @@ class ChecksTheArchiveBeforeEachBatch : public BatchEvaluator {
   const ProblemInfo& problem() const override { return recorded_.problem(); }
   void evaluate(const GenomeMatrix& genomes, Evaluations& out) override {
     if (archive) {
-      std::vector<long> expected;
-      for (const auto& [cell, evaluation] : serene::testing::expected_elites(recorded_, cells_))
-        expected.push_back(evaluation);
+      const std::vector<long> expected = expected_elite_evaluations(recorded_, cells_);
       const PolicySet& held = archive();
       EXPECT_EQ(held.evaluation, expected) << "before the batch at evaluation " << recorded_.rewards.size();
       checked_with_elites += !expected.empty();
@@ -58,9 +64,7 @@ void expect_the_archive_is_the_grid_throughout(const std::function<std::unique_p
   algorithm->run(budget);
   EXPECT_GE(task.checked_with_elites, 5);
   // After the run: every evaluation's insertion is in it.
-  std::vector<long> expected;
-  for (const auto& [cell, evaluation] : serene::testing::expected_elites(recorded, cells)) expected.push_back(evaluation);
-  EXPECT_EQ(algorithm->archives()[0].policies->evaluation, expected);
+  EXPECT_EQ(algorithm->archives()[0].policies->evaluation, expected_elite_evaluations(recorded, cells));
 }
 
 TEST(EliteArchive, MapElitesReturnsTheGridAsItStandsBeforeEveryBatch) {
