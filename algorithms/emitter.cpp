@@ -63,6 +63,9 @@ double initial_emitter_sigma(const double* ancestor, long ancestor_evaluation,
 
 Emitter::Emitter(long id, const PolicySet& source, std::size_t row, double sigma, const EmitterSettings& settings)
     : settings_(settings),
+      mutation_sigma_(settings.sigma_scale == EmitterSigmaScale::distance
+                          ? sigma / std::sqrt(static_cast<double>(source.genome_size()))
+                          : sigma),
       ancestor_row_(row),
       ancestor_(source.genome_size()),
       population_(source.genome_size()),
@@ -94,13 +97,13 @@ void Emitter::bootstrap(Random& random, EvaluationBudget& budget, PolicySet& rew
   const std::size_t genes = ancestor_.genome_size();
   population_.genomes.resize(settings_.population, genes);
   for (int j = 0; j < settings_.population; ++j)
-    mutate_genome(random, ancestor_.genomes.row(0), population_.genomes.row(j), genes, record_.sigma);
+    mutate_genome(random, ancestor_.genomes.row(0), population_.genomes.row(j), genes, mutation_sigma_);
   budget.evaluate(population_);
   archive_rewarded(population_, reward_archive);
   record_generation(population_);
   for (int g = 1; g < settings_.bootstrap_generations; ++g) {
     mutate_parents(random, population_.genomes, settings_.offspring_per_member,
-                   population_.size() * settings_.offspring_per_member, record_.sigma, offspring_.genomes);
+                   population_.size() * settings_.offspring_per_member, mutation_sigma_, offspring_.genomes);
     budget.evaluate(offspring_);
     archive_rewarded(offspring_, reward_archive);
     select_survivors();
@@ -125,7 +128,7 @@ std::size_t Emitter::draw_children(Random& random, long limit) {
   expect(EmitterStage::running, "step");
   const std::size_t count =
       std::min<long>(static_cast<long>(population_.size()) * settings_.offspring_per_member, limit);
-  mutate_parents(random, population_.genomes, settings_.offspring_per_member, count, record_.sigma,
+  mutate_parents(random, population_.genomes, settings_.offspring_per_member, count, mutation_sigma_,
                  offspring_.genomes);
   return count;
 }

@@ -26,6 +26,7 @@ struct EmitterSettings {
   std::size_t stagnation_window = 0;  // B
   int novelty_samples = 5;            // N_Q: archived on termination
   ImprovementBaseline improvement_baseline = ImprovementBaseline::phase;
+  EmitterSigmaScale sigma_scale = EmitterSigmaScale::per_gene;
 };
 
 // The emitter log's row of one emitter.
@@ -120,6 +121,7 @@ class Emitter {
 
   EmitterSettings settings_;
   EmitterRecord record_;
+  double mutation_sigma_;  // per gene: sigma_i, or sigma_i / sqrt(n) (settings' sigma_scale)
   std::size_t ancestor_row_;
   PolicySet ancestor_;
   PolicySet population_;

@@ -26,6 +26,7 @@ EmitterSettings emitter_settings(const AlgorithmSettings& settings, const Serene
                                  : stagnation_window(genome_size, serene.emitter_population);
   result.novelty_samples = settings.archive_additions;
   result.improvement_baseline = serene.improvement_baseline;
+  result.sigma_scale = serene.emitter_sigma_scale;
   return result;
 }
 

@@ -16,6 +16,14 @@ enum class NoveltyExclusion { identity, nearest };
 // population and offspring of NS when the candidate is bootstrapped.
 enum class EmitterSigmaAt { discovery, bootstrap };
 
+// How an emitter's sigma_i becomes the standard deviation of its mutations
+// (docs/spec.md §4): per gene, as the paper's formula and the released code
+// apply it, so that a child lands about sqrt(n) sigma_i from its parent; or
+// sigma_i / sqrt(n) per gene, so that the child's expected squared distance
+// from its parent is sigma_i^2 (this project's reading of "at least 3 standard
+// deviations away" in genome space).
+enum class EmitterSigmaScale { per_gene, distance };
+
 // How many bootstraps an exploitation chunk of K runs (docs/spec.md §4):
 // while less than K/3 has been spent on them (the paper), or while more than
 // K/3 of the chunk is left (the released code).
@@ -36,6 +44,7 @@ struct SereneSettings {
   std::size_t stagnation_window = 0; // B in generations; 0: 120 + 20 n / M_E
   NoveltyExclusion novelty_exclusion = NoveltyExclusion::identity;
   EmitterSigmaAt emitter_sigma_at = EmitterSigmaAt::discovery;
+  EmitterSigmaScale emitter_sigma_scale = EmitterSigmaScale::per_gene;
   BootstrapRule bootstrap_rule = BootstrapRule::paper;
   ImprovementBaseline improvement_baseline = ImprovementBaseline::phase;
   std::size_t parallel_emitters = 1;  // N, see above

@@ -37,7 +37,7 @@ TEST(RunConfig, ItsConfigJsonReadsBackIntoTheSameConfiguration) {
                "--checkpoint-every", "300", "--pop-size", "11", "--offspring-per-parent", "3", "--sigma", "0.25",
                "--archive-additions", "4", "--novelty-k", "7", "--chunk-size", "600", "--emitter-pop-size", "5",
                "--bootstrap-generations", "4", "--stagnation-window", "50", "--novelty-exclusion", "nearest",
-               "--emitter-sigma-at", "bootstrap", "--bootstrap-rule", "released", "--improvement-baseline", "birth",
+               "--emitter-sigma-at", "bootstrap", "--emitter-sigma-scale", "distance", "--bootstrap-rule", "released", "--improvement-baseline", "birth",
                "--cmame-ranking", "released",
                "--me-initial", "30", "--me-batch", "40", "--cmame-emitters", "3", "--cmame-population", "9",
                "--cmame-sigma0", "0.3", "--reward-mode", "stop"});

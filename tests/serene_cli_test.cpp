@@ -105,11 +105,13 @@ TEST_F(SereneBinary, FlagsAreDocumentedAndChecked) {
   ASSERT_EQ(run_redarm("--help", dir_), 0);
   const std::string help = read_text(dir_ / "stdout.txt");
   for (const char* flag : {"serene", "--chunk-size", "--emitter-pop-size", "--bootstrap-generations",
-                           "--stagnation-window", "--novelty-exclusion", "--emitter-sigma-at", "--bootstrap-rule",
+                           "--stagnation-window", "--novelty-exclusion", "--emitter-sigma-at", "--emitter-sigma-scale",
+                           "--bootstrap-rule",
                            "--improvement-baseline", "--parallel-emitters"})
     EXPECT_NE(help.find(flag), std::string::npos) << flag;
   for (const char* bad : {"--chunk-size 2", "--emitter-pop-size 0", "--bootstrap-generations 1",
                           "--stagnation-window 39", "--novelty-exclusion closest", "--emitter-sigma-at later",
+                          "--emitter-sigma-scale both",
                           "--bootstrap-rule both", "--improvement-baseline never", "--parallel-emitters 0",
                           "--parallel-emitters -1", "--parallel-emitters 1.5",
                           "--parallel-emitters 99999999999999999999999"}) {

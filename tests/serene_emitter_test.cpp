@@ -137,6 +137,36 @@ TEST(Emitter, StepKeepsTheBestAndFeedsTheArchives) {
   EXPECT_EQ(emitter_ending(emitter.stage()), "terminated_stagnation");
 }
 
+// Children of a running emitter are parent + s z with z the random source's
+// normals: s = sigma_i per gene, or sigma_i / sqrt(n) = 0.3 / 2 with
+// --emitter-sigma-scale distance on these 4 genes. The emitter log keeps sigma_i.
+TEST(Emitter, MutationScaleIsSigmaPerGeneOrSigmaOverRootN) {
+  for (const auto& [scale, per_gene] :
+       {std::pair{EmitterSigmaScale::per_gene, 0.3}, std::pair{EmitterSigmaScale::distance, 0.15}}) {
+    SCOPED_TRACE(per_gene);
+    ToyTask task = wide_reward_task();
+    EvaluationBudget budget(task, 10000);
+    const PolicySet ancestor = ancestor_at(0.8, budget);
+    EmitterSettings settings = small_settings();
+    settings.sigma_scale = scale;
+    Emitter emitter(0, ancestor, 0, 0.3, settings);
+    Random random(4);
+    PolicySet reward_archive(kGenes);
+    emitter.bootstrap(random, budget, reward_archive);
+    ASSERT_EQ(emitter.stage(), EmitterStage::buffered);
+    emitter.pick(0.0);
+    Random normals = random;
+    const std::size_t drawn = emitter.draw_children(random, budget.remaining());
+    ASSERT_EQ(drawn, 12u);
+    const GenomeMatrix& parents = emitter.population().genomes;
+    const GenomeMatrix& children = emitter.offspring().genomes;
+    for (std::size_t c = 0; c < drawn; ++c)
+      for (std::size_t g = 0; g < kGenes; ++g)
+        EXPECT_EQ(children.row(c)[g], parents.row(c / 2)[g] + per_gene * normals.normal()) << c << " " << g;
+    EXPECT_EQ(emitter.record().sigma, 0.3);
+  }
+}
+
 TEST(Emitter, NoveltySampleIsUniformOverTheCandidates) {
   // With 3 of 12 children offered per step over many steps, every sampled
   // candidate is equally likely: the sample's mean evaluation index sits in

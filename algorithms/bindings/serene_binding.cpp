@@ -12,6 +12,8 @@ const NamedValues<NoveltyExclusion> kExclusions = {{"identity", NoveltyExclusion
                                                    {"nearest", NoveltyExclusion::nearest}};
 const NamedValues<EmitterSigmaAt> kSigmaAt = {{"discovery", EmitterSigmaAt::discovery},
                                               {"bootstrap", EmitterSigmaAt::bootstrap}};
+const NamedValues<EmitterSigmaScale> kSigmaScales = {{"per-gene", EmitterSigmaScale::per_gene},
+                                                     {"distance", EmitterSigmaScale::distance}};
 const NamedValues<BootstrapRule> kBootstrapRules = {{"paper", BootstrapRule::paper},
                                                     {"released", BootstrapRule::released}};
 const NamedValues<ImprovementBaseline> kBaselines = {{"phase", ImprovementBaseline::phase},
@@ -45,6 +47,10 @@ AlgorithmBinding serene_binding() {
                      "SERENE: the NS generation an emitter's sigma_i is measured against; discovery: the one that "
                      "found its ancestor (the paper's formula, the released code), bootstrap: NS's when it is "
                      "bootstrapped");
+    add_named_option(app, "--emitter-sigma-scale", serene.emitter_sigma_scale, kSigmaScales,
+                     "SERENE: the std. dev. of an emitter's mutations; per-gene: sigma_i for each gene (the paper's "
+                     "formula, the released code), distance: sigma_i / sqrt(n), so that a child's expected distance "
+                     "from its parent is sigma_i");
     add_named_option(app, "--bootstrap-rule", serene.bootstrap_rule, kBootstrapRules,
                      "SERENE: bootstraps of a chunk; paper: while less than K/3 is spent on them, released: while "
                      "more than K/3 of the chunk is left");
@@ -85,6 +91,8 @@ AlgorithmBinding serene_binding() {
     // Recorded only when it is not the paper's schedule, so that the files of a
     // run without the flag stay those of the builds before it.
     if (serene.parallel_emitters != 1) algorithm_settings["serene"]["parallel_emitters"] = serene.parallel_emitters;
+    if (serene.emitter_sigma_scale != EmitterSigmaScale::per_gene)
+      algorithm_settings["serene"]["emitter_sigma_scale"] = name_of(kSigmaScales, serene.emitter_sigma_scale);
   };
   binding.read = [](const nlohmann::json& algorithm_settings, PluginSettings& own) {
     const nlohmann::json& stored = algorithm_settings.at("serene");
@@ -99,6 +107,10 @@ AlgorithmBinding serene_binding() {
     serene.improvement_baseline =
         value_named(kBaselines, stored.at("improvement_baseline"), "improvement_baseline");
     serene.parallel_emitters = stored.value("parallel_emitters", std::size_t{1});
+    serene.emitter_sigma_scale =
+        stored.contains("emitter_sigma_scale")
+            ? value_named(kSigmaScales, stored.at("emitter_sigma_scale"), "emitter_sigma_scale")
+            : EmitterSigmaScale::per_gene;
   };
   binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
     return std::unique_ptr<Algorithm>(new Serene(shared, own.value<SereneSettings>(), genome_size));

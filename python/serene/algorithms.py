@@ -136,8 +136,8 @@ class Algorithm:
 class Serene(Algorithm):
     """SERENE: novelty search and reward emitters sharing the budget chunk by chunk
     (own settings: chunk_size, emitter_pop_size, bootstrap_generations,
-    stagnation_window, novelty_exclusion, emitter_sigma_at, bootstrap_rule,
-    improvement_baseline, parallel_emitters)."""
+    stagnation_window, novelty_exclusion, emitter_sigma_at, emitter_sigma_scale,
+    bootstrap_rule, improvement_baseline, parallel_emitters)."""
     name = "serene"
 
 

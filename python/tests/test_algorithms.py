@@ -20,6 +20,7 @@ SMALL_RUNS = [
     ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "emitter_pop_size": 5}),
     ("hardmaze", algorithms.Serene, {"chunk_size": 300, "bootstrap_rule": "released"}),
     ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "parallel_emitters": 4}),
+    ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "emitter_sigma_scale": "distance"}),
     ("curling", algorithms.MapElites, {"me_initial": 50}),
 ]
 TASK_CLASSES = {"redarm": serene.tasks.RedundantArm, "hardmaze": serene.tasks.HardMaze, "curling": serene.tasks.Curling}
@@ -109,6 +110,13 @@ def test_parallel_emitters_put_several_emitters_children_in_one_batch():
     assert not batch_sizes() & emitter_rounds
     with pytest.raises(ValueError, match="--parallel-emitters"):
         algorithms.Serene(POINT, parallel_emitters=0)
+
+
+def test_emitter_sigma_scale_is_recorded_and_checked():
+    assert "emitter_sigma_scale" not in algorithms.Serene(POINT).settings["serene"]
+    assert algorithms.Serene(POINT, emitter_sigma_scale="distance").settings["serene"]["emitter_sigma_scale"] == "distance"
+    with pytest.raises(ValueError, match="--emitter-sigma-scale"):
+        algorithms.Serene(POINT, emitter_sigma_scale="both")
 
 
 def test_settings_are_checked_by_the_algorithms_flags():
