@@ -21,6 +21,11 @@ add_library(serene_task_antmaze STATIC
   contact_pairs.cpp
   mujoco_errors.cpp
   reset_noise.cpp
+  soa_ant_batch.cpp
+  soa_ant_collide.cpp
+  soa_ant_dynamics.cpp
+  soa_ant_model.cpp
+  soa_ant_solver.cpp
 )
 target_link_libraries(serene_task_antmaze PUBLIC serene_engine mujoco::mujoco)
 # The model ships with the project (default_model_path(): installed, share/serene);

@@ -1,0 +1,68 @@
+#pragma once
+// The SoA ant backend's batch: the states of a tile of ants as arrays over
+// the batch (positions, velocities, the solver's warm starts), each ant
+// stepped by MuJoCo's RK4 (four evaluations of the forward dynamics a
+// physics step, docs/tasks/antmaze.md "The SoA backend"). The evaluator's
+// batch interface (engine/episode_runner.hpp).
+#include <memory>
+#include <vector>
+
+#include "tasks/antmaze/reset_noise.hpp"
+#include "tasks/antmaze/soa_ant_solver.hpp"
+
+namespace serene::antmaze::soa {
+
+// One forward evaluation's scratch: poses, dynamics, contacts, rows.
+struct ForwardScratch {
+  AntPose pose;
+  AntSmooth smooth;
+  std::vector<Contact> contacts;
+  ConstraintRows rows;
+  SolverScratch solver;
+};
+
+// qacc of one ant in (qpos, qvel) under ctrl, warm-started from and saving
+// to `warm` (MuJoCo's qacc_warmstart). Normalises qpos's quaternion in place.
+// False if the solve met a non-finite value.
+bool forward(const SoaAntModel& model, const AntTree& tree, double* qpos, const double* qvel, const double* ctrl,
+             double* warm, double* qacc, ForwardScratch& scratch);
+
+// One physics step of RK4 (mj_step with integrator RK4): qpos, qvel advance by
+// the model's timestep. False if a value became non-finite or huge (MuJoCo's
+// 1e10), when MuJoCo would reset the state.
+bool rk4_step(const SoaAntModel& model, const AntTree& tree, double* qpos, double* qvel, const double* ctrl,
+              double* warm, ForwardScratch& scratch);
+
+class SoaAntBatch {
+ public:
+  SoaAntBatch(std::shared_ptr<const SoaAntModel> model, std::size_t count, const ResetNoise* noise,
+              int frame_skip);
+
+  std::size_t size() const { return diverged_.size(); }
+  // Every ant at qpos0 (plus the reset noise), at rest, no warm start.
+  void reset();
+  // qpos then qvel, the torso's x, y mapped to BD units.
+  void observe(std::size_t i, double* observation) const;
+  // ctrl = actions, then frame_skip physics steps. A diverged ant stays as it was.
+  void step(std::size_t i, const double* actions);
+  bool settled(std::size_t i) const { return diverged_[i] != 0; }
+
+  double torso_x(std::size_t i) const { return qpos_[i * kPositions]; }
+  double torso_y(std::size_t i) const { return qpos_[i * kPositions + 1]; }
+  bool diverged(std::size_t i) const { return diverged_[i] != 0; }
+  const double* qpos(std::size_t i) const { return &qpos_[i * kPositions]; }
+  const double* qvel(std::size_t i) const { return &qvel_[i * kDofs]; }
+  // Places ant i in a given state (tests), no warm start.
+  void set_state(std::size_t i, const double* qpos, const double* qvel);
+
+ private:
+  std::shared_ptr<const SoaAntModel> model_;
+  AntTree tree_;
+  const ResetNoise* noise_;
+  int frame_skip_;
+  std::vector<double> qpos_, qvel_, warm_;  // [ant][15], [ant][14], [ant][14]
+  std::vector<unsigned char> diverged_;
+  ForwardScratch scratch_;
+};
+
+}  // namespace serene::antmaze::soa

@@ -1,0 +1,224 @@
+#include "tasks/antmaze/soa_ant_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "tasks/antmaze/soa_ant_math.hpp"
+
+namespace serene::antmaze::soa {
+
+namespace {
+
+constexpr int kMaxNewtonIterations = 100;  // MuJoCo's default; a few suffice
+
+void add_row(ConstraintRows& rows, const double* jacobian, const double* qvel, const Softness& softness, double imp,
+             double pos, double margin, double regularisation) {
+  double velocity = 0;
+  for (int k = 0; k < kDofs; ++k) velocity += jacobian[k] * qvel[k];
+  rows.jacobian.insert(rows.jacobian.end(), jacobian, jacobian + kDofs);
+  rows.aref.push_back(-softness.damping * velocity - softness.stiffness * imp * (pos - margin));
+  rows.weight.push_back(1 / regularisation);
+  ++rows.count;
+}
+
+// (1 - d) / d times MuJoCo's approximate inverse inertia of the row.
+double regularisation(double imp, double inverse_inertia) {
+  return std::max(kMinValue, (1 - imp) * inverse_inertia / imp);
+}
+
+double mass_dot(const DofMatrix& m, const double* a, const double* b) {
+  double sum = 0;
+  for (int i = 0; i < kDofs; ++i) {
+    double row = 0;
+    for (int j = 0; j < kDofs; ++j) row += m[i * kDofs + j] * b[j];
+    sum += a[i] * row;
+  }
+  return sum;
+}
+
+}  // namespace
+
+double impedance(const Softness& s, double pos, double margin) {
+  if (s.imp_min == s.imp_max || s.width <= kMinValue) return 0.5 * (s.imp_min + s.imp_max);
+  double x = (pos - margin) / s.width;
+  if (x < 0) x = -x;
+  if (x >= 1 || x <= 0) return x >= 1 ? s.imp_max : s.imp_min;
+  double y;
+  if (s.power == 1) {
+    y = x;
+  } else if (x <= s.mid) {
+    y = 1 / std::pow(s.mid, s.power - 1) * std::pow(x, s.power);
+  } else {
+    y = 1 - 1 / std::pow(1 - s.mid, s.power - 1) * std::pow(1 - x, s.power);
+  }
+  return s.imp_min + y * (s.imp_max - s.imp_min);
+}
+
+void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree& tree, const double* qpos,
+                const double* qvel, const std::vector<Contact>& contacts, ConstraintRows& rows) {
+  rows.clear();
+  double row[kDofs];
+  for (const HingeLimit& limit : model.limits) {
+    const double q = qpos[limit.qpos];
+    for (int side = -1; side <= 1; side += 2) {
+      const double dist = side * ((side < 0 ? limit.lower : limit.upper) - q);
+      if (!(dist < limit.margin)) continue;
+      std::fill(row, row + kDofs, 0.0);
+      row[limit.dof] = -side;
+      const double imp = impedance(limit.softness, dist, limit.margin);
+      add_row(rows, row, qvel, limit.softness, imp, dist, limit.margin, regularisation(imp, limit.invweight));
+    }
+  }
+  double point[3 * kDofs], frame_rows[3][kDofs];
+  for (const Contact& contact : contacts) {
+    const ContactPair& pair = model.pairs[contact.pair];
+    const int body = model.ant_geoms[pair.ant_geom].body;
+    point_jacobian(tree, smooth, body, contact.pos, point);
+    // Rows of frame (J_geom2 - J_geom1): the world does not move.
+    const double sign = pair.ant_first ? -1 : 1;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < kDofs; ++k)
+        frame_rows[r][k] = sign * (contact.frame[r][0] * point[k] + contact.frame[r][1] * point[kDofs + k] +
+                                   contact.frame[r][2] * point[2 * kDofs + k]);
+    const double margin = pair.margin - pair.gap;
+    const double imp = impedance(pair.softness, contact.dist, margin);
+    const double translation = model.bodies[body].invweight_translation;
+    if (pair.condim == 1) {
+      add_row(rows, frame_rows[0], qvel, pair.softness, imp, contact.dist, margin, regularisation(imp, translation));
+      continue;
+    }
+    // Pyramid edges n +- mu_k t_k, all with MuJoCo's common R: 2 mu^2 R_0,
+    // mu = friction_0 / sqrt(impratio), R_0 the first edge's.
+    const double first = regularisation(imp, translation * (1 + pair.friction[0] * pair.friction[0]));
+    const double mu2 = pair.friction[0] * pair.friction[0] / model.impratio;
+    for (int k = 0; k < 2; ++k)
+      for (double direction : {1.0, -1.0}) {
+        for (int j = 0; j < kDofs; ++j) row[j] = frame_rows[0][j] + direction * pair.friction[k] * frame_rows[1 + k][j];
+        add_row(rows, row, qvel, pair.softness, imp, contact.dist, margin, 2 * mu2 * first);
+      }
+  }
+}
+
+int solve_constraints(const AntSmooth& smooth, const ConstraintRows& rows, const double* warm, double* qacc,
+                      SolverScratch& s) {
+  const int n = rows.count;
+  const double* smooth_qacc = smooth.qacc_smooth.data();
+  if (n == 0) {
+    std::copy_n(smooth_qacc, kDofs, qacc);
+    return 0;
+  }
+  s.jar.resize(n);
+  s.direction_rows.resize(n);
+  s.breaks.resize(n);
+  s.order.resize(n);
+  s.active.resize(n);
+  const auto row = [&](int i) { return rows.jacobian.data() + static_cast<std::size_t>(i) * kDofs; };
+  const auto update_jar = [&](const double* a) {
+    for (int i = 0; i < n; ++i) {
+      double v = -rows.aref[i];
+      for (int k = 0; k < kDofs; ++k) v += row(i)[k] * a[k];
+      s.jar[i] = v;
+    }
+  };
+  const auto constraint_cost = [&]() {
+    double cost = 0;
+    for (int i = 0; i < n; ++i)
+      if (s.jar[i] < 0) cost += 0.5 * rows.weight[i] * s.jar[i] * s.jar[i];
+    return cost;
+  };
+
+  // MuJoCo's warm start: the better of the last solution and the smooth acceleration.
+  double delta[kDofs];
+  update_jar(warm);
+  for (int k = 0; k < kDofs; ++k) delta[k] = warm[k] - smooth_qacc[k];
+  const double warm_cost = constraint_cost() + 0.5 * mass_dot(smooth.mass, delta, delta);
+  update_jar(smooth_qacc);
+  const double smooth_cost = constraint_cost();
+  std::copy_n(warm_cost > smooth_cost ? smooth_qacc : warm, kDofs, qacc);
+  update_jar(qacc);
+
+  DofMatrix hessian, factor;
+  double gradient[kDofs], direction[kDofs], mass_delta[kDofs], mass_direction[kDofs];
+  for (int iteration = 1; iteration <= kMaxNewtonIterations; ++iteration) {
+    // Gradient and Hessian on the rows active now (J a < aref).
+    for (int k = 0; k < kDofs; ++k) delta[k] = qacc[k] - smooth_qacc[k];
+    for (int i = 0; i < kDofs; ++i) {
+      double v = 0;
+      for (int j = 0; j < kDofs; ++j) v += smooth.mass[i * kDofs + j] * delta[j];
+      mass_delta[i] = v;
+      gradient[i] = v;
+    }
+    hessian = smooth.mass;
+    for (int r = 0; r < n; ++r) {
+      s.active[r] = s.jar[r] < 0;
+      if (!s.active[r]) continue;
+      const double* j = row(r);
+      const double w = rows.weight[r];
+      for (int a = 0; a < kDofs; ++a) {
+        if (j[a] == 0) continue;
+        gradient[a] += w * s.jar[r] * j[a];
+        const double wa = w * j[a];
+        for (int b = 0; b <= a; ++b) hessian[a * kDofs + b] += wa * j[b];
+      }
+    }
+    for (int a = 0; a < kDofs; ++a)
+      for (int b = 0; b < a; ++b) hessian[b * kDofs + a] = hessian[a * kDofs + b];
+    cholesky(hessian, factor);
+    cholesky_solve(factor, gradient, direction);
+    for (double& d : direction) d = -d;
+    if (!std::isfinite(direction[0] + direction[kDofs - 1])) return -1;
+
+    // Exact line search: cost'(alpha) is piecewise linear and nondecreasing,
+    // kinked where a row's J a - aref crosses 0.
+    for (int i = 0; i < kDofs; ++i) {
+      double v = 0;
+      for (int j = 0; j < kDofs; ++j) v += smooth.mass[i * kDofs + j] * direction[j];
+      mass_direction[i] = v;
+    }
+    double slope = 0, curvature = 0;
+    for (int k = 0; k < kDofs; ++k) {
+      slope += direction[k] * mass_delta[k];
+      curvature += direction[k] * mass_direction[k];
+    }
+    int kinks = 0;
+    for (int r = 0; r < n; ++r) {
+      double jd = 0;
+      for (int k = 0; k < kDofs; ++k) jd += row(r)[k] * direction[k];
+      s.direction_rows[r] = jd;
+      if (s.active[r]) {
+        slope += rows.weight[r] * jd * s.jar[r];
+        curvature += rows.weight[r] * jd * jd;
+      }
+      // A row changes state at alpha = -jar / jd > 0.
+      if (jd != 0 && (s.active[r] ? jd > 0 : jd < 0)) {
+        s.breaks[r] = -s.jar[r] / jd;
+        s.order[kinks++] = r;
+      }
+    }
+    std::sort(s.order.begin(), s.order.begin() + kinks, [&](int a, int b) { return s.breaks[a] < s.breaks[b]; });
+    double alpha = 0;
+    bool crossed = false;
+    for (int k = 0;; ++k) {
+      // On this piece cost'(a) = slope + curvature a.
+      const double root = curvature > 0 ? -slope / curvature : 0;
+      if (k == kinks || root <= s.breaks[s.order[k]]) {
+        alpha = root;
+        break;
+      }
+      // Past the kink the row's term w jd (jar + jd a) joins or leaves cost'.
+      const int r = s.order[k];
+      const double jd = s.direction_rows[r], w = rows.weight[r], sign = s.active[r] ? -1 : 1;
+      slope += sign * w * jd * s.jar[r];
+      curvature += sign * w * jd * jd;
+      crossed = true;
+    }
+    for (int k = 0; k < kDofs; ++k) qacc[k] += alpha * direction[k];
+    if (!std::isfinite(alpha)) return -1;
+    update_jar(qacc);
+    if (!crossed) return iteration;  // the Newton step stayed on its piece: the minimum
+  }
+  return kMaxNewtonIterations;
+}
+
+}  // namespace serene::antmaze::soa

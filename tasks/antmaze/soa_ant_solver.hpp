@@ -1,0 +1,49 @@
+#pragma once
+// The ant's soft constraints and MuJoCo's primal problem (docs/tasks/antmaze.md,
+// "The SoA backend"): joint limits and pyramidal contact rows with MuJoCo's
+// impedance, reference acceleration and regularisation, then
+//
+//   qacc = argmin 1/2 (a - a_smooth)' M (a - a_smooth) + sum_{rows with J a < aref} 1/2 D (J a - aref)^2,
+//
+// a strictly convex piecewise quadratic, solved exactly by Newton's method
+// with an exact line search (MuJoCo's Newton stops within its tolerance of
+// the same minimum).
+#include <vector>
+
+#include "tasks/antmaze/soa_ant_collide.hpp"
+#include "tasks/antmaze/soa_ant_dynamics.hpp"
+
+namespace serene::antmaze::soa {
+
+struct ConstraintRows {
+  int count = 0;
+  std::vector<double> jacobian;  // count x kDofs
+  std::vector<double> aref, weight;  // reference acceleration, D = 1 / R
+  void clear() {
+    count = 0;
+    jacobian.clear();
+    aref.clear();
+    weight.clear();
+  }
+};
+
+// MuJoCo's impedance d(pos - margin) of a row (getimpedance).
+double impedance(const Softness& softness, double pos, double margin);
+
+void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree& tree, const double* qpos,
+                const double* qvel, const std::vector<Contact>& contacts, ConstraintRows& rows);
+
+// Scratch of the solve, reused.
+struct SolverScratch {
+  std::vector<double> jar, direction_rows;
+  std::vector<double> breaks;
+  std::vector<int> order;
+  std::vector<unsigned char> active;
+};
+
+// qacc from `warm` (the last solution, or anything): the minimiser above.
+// Returns the Newton iterations, or -1 if it met a non-finite value.
+int solve_constraints(const AntSmooth& smooth, const ConstraintRows& rows, const double* warm, double* qacc,
+                      SolverScratch& scratch);
+
+}  // namespace serene::antmaze::soa
