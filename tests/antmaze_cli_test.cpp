@@ -80,6 +80,7 @@ TEST_F(AntmazeBinary, AShortExperimentRecordsTheTaskSettings) {
   EXPECT_EQ(config["problem"]["bd_lower"], nlohmann::json::array({-0.5, -0.5}));
   EXPECT_EQ(config["episode_steps"], 5);
   const auto& task = config["task_settings"];
+  EXPECT_EQ(task["backend"], "mujoco");
   EXPECT_EQ(task["reset_noise"], "on");
   EXPECT_EQ(task["frame_skip"], 5);
   ASSERT_EQ(task["reward_areas"].size(), 2u);
@@ -97,7 +98,27 @@ TEST_F(AntmazeBinary, ABadModelIsAOneLineError) {
                                            "</worldbody></mujoco>\n");
   expect_error("--model " + ball.string() + " --budget 10 --out " + (dir_ / "run").string(), "8 motors");
   expect_error("--reset-noise maybe --budget 10 --out " + (dir_ / "run").string(), "--reset-noise");
+  expect_error("--backend bullet --budget 10 --out " + (dir_ / "run").string(), "--backend");
+  // The original geometry's dynamic pairs hold the ellipsoid above the maze.
+  expect_error("--backend soa --model " + antmaze::box_walls_model_path() + " --budget 10 --out " +
+                   (dir_ / "run").string(),
+               "the SoA ant backend does not simulate the geom types of");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
+}
+
+// A search on the SoA backend records it, and its run resumes on it.
+TEST_F(AntmazeBinary, TheSoaBackendIsRecordedAndResumed) {
+  const auto out = dir_ / "soa";
+  const std::string flags = "--algo ns --budget 12 --pop-size 4 --episode-steps 20 --seed 4 --threads 2 --backend soa ";
+  ASSERT_EQ(run(flags + "--checkpoint-every 4 --out " + out.string()).exit_code, 0);
+  const auto config = nlohmann::json::parse(slurp(out / "config.json"));
+  EXPECT_EQ(config["task_settings"]["backend"], "soa");
+  const std::string whole = slurp(out / "metrics.csv");
+  std::filesystem::remove(out / "summary.json");
+  const auto resumed = run("--resume " + out.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(slurp(out / "metrics.csv"), whole);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "config.json")), config);
 }
 
 TEST_F(AntmazeBinary, AFatalMujocoErrorFailsItsRunAloneWithOneLine) {

@@ -87,15 +87,17 @@ class RedundantArm(Task):
 
 
 class AntMaze(Task):
-    """The ant maze on MuJoCo (built only with MuJoCo); ``model``: its MJCF file,
-    ``reset_noise``: "on" (the original, drawn from ``seed``) or "off"."""
+    """The ant maze (built only with MuJoCo); ``backend``: "mujoco" (MuJoCo 2.2.2, the
+    reference, default) or "soa" (the project's own physics, faster); ``model``: its
+    MJCF file; ``reset_noise``: "on" (the original, drawn from ``seed``) or "off"."""
 
     name = "antmaze"
 
-    def __init__(self, *, model: Optional[str] = None, reset_noise: Optional[str] = None, **runtime: Any):
+    def __init__(self, *, backend: Optional[str] = None, model: Optional[str] = None,
+                 reset_noise: Optional[str] = None, **runtime: Any):
         if self.name not in _core.task_names():
             raise RuntimeError("this build of serene has no ant maze (it needs MuJoCo: libmujoco-dev)")
-        super().__init__(model=model, reset_noise=reset_noise, **runtime)
+        super().__init__(backend=backend, model=model, reset_noise=reset_noise, **runtime)
 
 
 __all__ = ["Task", "HardMaze", "Curling", "RedundantArm", "AntMaze"]

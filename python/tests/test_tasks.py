@@ -20,6 +20,8 @@ TASKS = [
     ("hardmaze", serene.tasks.HardMaze, {"math": "fast"}),
     ("curling", serene.tasks.Curling, {"math": "fast"}),
     pytest.param("antmaze", serene.tasks.AntMaze, {"episode_steps": 100}, marks=requires_task("antmaze")),
+    pytest.param("antmaze", serene.tasks.AntMaze, {"episode_steps": 100, "backend": "soa"},
+                 marks=requires_task("antmaze")),
 ]
 
 

@@ -10,6 +10,7 @@ namespace serene {
 namespace {
 
 struct AntmazeFlags {
+  antmaze::Backend backend = antmaze::Backend::mujoco;
   std::string model_path = antmaze::default_model_path();
   bool reset_noise = true;
 };
@@ -25,6 +26,9 @@ TaskBinding antmaze_binding() {
   task.evaluator_uses_seed = true;  // the reset noise
   task.add_options = [](CLI::App& app, PluginSettings& own) {
     AntmazeFlags& flags = own.get<AntmazeFlags>();
+    add_named_option(app, "--backend", flags.backend, antmaze::kBackends,
+                     "Physics: mujoco (MuJoCo 2.2.2, the reference) or soa (the project's own, faster; "
+                     "docs/tasks/antmaze.md)");
     app.add_option("--model", flags.model_path, "MJCF model of the ant in the maze")->capture_default_str();
     add_named_option(app, "--reset-noise", flags.reset_noise, kResetNoise,
                      "on: every episode starts from qpos0 + U(-0.1, 0.1), velocity N(0, 0.1^2), drawn once from "
@@ -34,6 +38,7 @@ TaskBinding antmaze_binding() {
     const AntmazeFlags flags = own.value<AntmazeFlags>();
     // Reward areas in BD units (to_bd's centre and scale), for plots.
     return nlohmann::json{
+        {"backend", name_of(antmaze::kBackends, flags.backend)},
         {"model", flags.model_path},
         {"reset_noise", name_of(kResetNoise, flags.reset_noise)},
         {"frame_skip", antmaze::kFrameSkip},
@@ -41,12 +46,16 @@ TaskBinding antmaze_binding() {
   };
   task.read = [](const nlohmann::json& settings, PluginSettings& own) {
     AntmazeFlags& flags = own.get<AntmazeFlags>();
+    // Run folders from before the SoA backend ran on MuJoCo.
+    flags.backend = settings.contains("backend") ? value_named(antmaze::kBackends, settings.at("backend"), "backend")
+                                                 : antmaze::Backend::mujoco;
     settings.at("model").get_to(flags.model_path);
     flags.reset_noise = value_named(kResetNoise, settings.at("reset_noise"), "reset_noise");
   };
   task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     const AntmazeFlags flags = own.value<AntmazeFlags>();
     antmaze::AntmazeSettings settings;
+    settings.backend = flags.backend;
     settings.episode_steps = runtime.episode_steps;
     settings.threads = runtime.threads;
     settings.math = runtime.math;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/reward_areas.hpp"
+#include "tasks/antmaze/soa_ant_batch.hpp"
 
 namespace serene::antmaze {
 
@@ -25,40 +26,65 @@ class AntBatch {
   std::optional<ResetNoise> noise_;
 };
 
+const NamedValues<Backend> kBackends = {{"soa", Backend::soa}, {"mujoco", Backend::mujoco}};
+
 namespace {
 
-// Episodes cost the same (no early end), but one per tile keeps the threads
-// busy to the end of a batch of any size. MuJoCo's data is too big to keep
-// one per tile: each thread reuses its own.
-EpisodeSettings episode_settings(const AntmazeSettings& settings) {
+// Ants a thread steps together on the SoA backend.
+constexpr std::size_t kSoaTileSize = 8;
+
+// On MuJoCo, episodes cost the same (no early end), but one per tile keeps
+// the threads busy to the end of a batch of any size. MuJoCo's data is too
+// big to keep one per tile: each thread reuses its own.
+EpisodeSettings mujoco_settings(const AntmazeSettings& settings) {
   return {"antmaze", settings.episode_steps, settings.threads, 1, BatchHome::per_thread, settings.math};
 }
+EpisodeSettings soa_settings(const AntmazeSettings& settings) {
+  return {"antmaze", settings.episode_steps, settings.threads, kSoaTileSize, BatchHome::per_tile, settings.math};
+}
 
-EpisodeRunner<AntBatch>::MakeBatch ant_batches(std::shared_ptr<const AntModel> model,
-                                               const AntmazeSettings& settings) {
-  std::optional<ResetNoise> noise;
-  if (settings.reset_noise) noise = draw_reset_noise(settings.seed);
-  return [model = std::move(model), noise](std::size_t) { return std::make_unique<AntBatch>(*model, noise); };
+void record(Evaluations& out, std::size_t row, double x, double y) {
+  out.record(row, to_bd(x), to_bd(y), score_point(kRewardAreas, x, y));
+  out.state(row)[0] = x;
+  out.state(row)[1] = y;
 }
 
 }  // namespace
 
 AntmazeEvaluator::AntmazeEvaluator(std::shared_ptr<const AntModel> model, const AntmazeSettings& settings)
-    : runner_(kNetwork, episode_settings(settings), ant_batches(std::move(model), settings)),
-      problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(kRewardAreas.size()))) {}
+    : backend_(settings.backend),
+      noise_(settings.reset_noise ? std::optional<ResetNoise>(draw_reset_noise(settings.seed)) : std::nullopt),
+      soa_model_(settings.backend == Backend::soa ? std::make_shared<const soa::SoaAntModel>(*model->compiled())
+                                                   : nullptr),
+      mujoco_(kNetwork, mujoco_settings(settings),
+              [model, noise = noise_](std::size_t) { return std::make_unique<AntBatch>(*model, noise); }),
+      soa_(kNetwork, soa_settings(settings),
+           [this](std::size_t count) {
+             return std::make_unique<soa::SoaAntBatch>(soa_model_, count, noise_ ? &*noise_ : nullptr, kFrameSkip);
+           }),
+      problem_(mujoco_.problem(kBdLower, kBdUpper, static_cast<int>(kRewardAreas.size()))) {}
 
 AntmazeEvaluator::~AntmazeEvaluator() = default;
 
 void AntmazeEvaluator::evaluate(const GenomeMatrix& genomes, Evaluations& out) {
-  runner_.run(genomes, final_state_columns().size(), out, [&](const AntBatch& batch, std::size_t, std::size_t row) {
+  const std::size_t columns = final_state_columns().size();
+  if (backend_ == Backend::soa) {
+    soa_.run(genomes, columns, out, [&](const soa::SoaAntBatch& batch, std::size_t k, std::size_t row) {
+      if (batch.diverged(k))
+        throw std::runtime_error("antmaze: the simulation of genome " + std::to_string(row) +
+                                 " diverged (a state value became non-finite or larger than 1e10, where MuJoCo "
+                                 "would reset the state)");
+      record(out, row, batch.torso_x(k), batch.torso_y(k));
+    });
+    return;
+  }
+  mujoco_.run(genomes, columns, out, [&](const AntBatch& batch, std::size_t, std::size_t row) {
     const AntSimulator& ant = batch.ant();
     const double x = ant.torso_x(), y = ant.torso_y();
     if (ant.diverged() || !std::isfinite(x) || !std::isfinite(y))
       throw std::runtime_error("antmaze: the simulation of genome " + std::to_string(row) +
                                " became unstable (MuJoCo met a NaN, Inf or huge value in its state or controls)");
-    out.record(row, to_bd(x), to_bd(y), score_point(kRewardAreas, x, y));
-    out.state(row)[0] = x;
-    out.state(row)[1] = y;
+    record(out, row, x, y);
   });
 }
 

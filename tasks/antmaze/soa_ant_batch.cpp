@@ -38,7 +38,7 @@ bool forward(const SoaAntModel& model, const AntTree& tree, double* qpos, const 
   compute_smooth(model, tree, s.pose, qvel, ctrl, s.smooth);
   collide(model, s.pose, s.contacts);
   build_rows(model, s.smooth, tree, qpos, qvel, s.contacts, s.rows);
-  if (solve_constraints(s.smooth, s.rows, warm, qacc, s.solver) < 0) return false;
+  if (solve_constraints(tree, s.smooth, s.rows, warm, qacc, s.solver) < 0) return false;
   std::copy_n(qacc, kDofs, warm);
   return true;
 }

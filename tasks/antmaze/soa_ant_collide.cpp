@@ -147,9 +147,32 @@ void complete_frame(const Vec3& normal, const Vec3& hint, Vec3 frame[3]) {
 
 void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>& contacts) {
   contacts.clear();
+  // A sphere about the torso that holds every geom of the ant: a world geom
+  // beyond it (and its margin) has no contact with any of them.
+  const Vec3& torso = pose.xpos[0];
+  double reach2 = 0, bound = 0;
+  for (std::size_t g = 0; g < model.ant_geoms.size(); ++g) {
+    const Vec3 d = sub(pose.geom_pos[g], torso);
+    reach2 = std::max(reach2, dot(d, d));
+    bound = std::max(bound, model.ant_geoms[g].bound);
+  }
+  const double reach = std::sqrt(reach2) + bound;
+  bool near[64];
+  const std::size_t worlds = std::min<std::size_t>(model.world_geoms.size(), 64);
+  for (std::size_t w = 0; w < worlds; ++w) {
+    const WorldGeom& world = model.world_geoms[w];
+    if (world.shape == WorldShape::plane) {
+      near[w] = dot(sub(torso, world.pos), column(world.rot, 2)) <= reach + world.margin;
+    } else {
+      const double limit = reach + world.bound + world.margin;
+      const Vec3 d = sub(torso, world.pos);
+      near[w] = dot(d, d) <= limit * limit;
+    }
+  }
   const Vec3 none = {0, 0, 0};
   for (std::size_t p = 0; p < model.pairs.size(); ++p) {
     const ContactPair& pair = model.pairs[p];
+    if (pair.world_geom < 64 && !near[pair.world_geom]) continue;
     const AntGeom& geom = model.ant_geoms[pair.ant_geom];
     const WorldGeom& world = model.world_geoms[pair.world_geom];
     const Vec3& centre = pose.geom_pos[pair.ant_geom];
@@ -163,14 +186,16 @@ void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>
       if (geom.shape == AntShape::sphere) {
         if (plane_sphere(world, centre, geom.radius, pair.margin, touch)) keep(touch, none);
       } else {
-        const Vec3 axis = column(pose.geom_rot[pair.ant_geom], 2);
+        const Vec3 axis = pose.geom_axis[pair.ant_geom];
         const Vec3 half = scale(axis, geom.half_length);
         if (plane_sphere(world, add(centre, half), geom.radius, pair.margin, touch)) keep(touch, axis);
         if (plane_sphere(world, sub(centre, half), geom.radius, pair.margin, touch)) keep(touch, axis);
       }
       continue;
     }
-    if (norm(sub(centre, world.pos)) > geom.bound + world.bound + pair.margin) continue;
+    const Vec3 apart = sub(centre, world.pos);
+    const double limit = geom.bound + world.bound + pair.margin;
+    if (dot(apart, apart) > limit * limit) continue;
     if (geom.shape == AntShape::sphere) {
       if (sphere_box(centre, geom.radius, world, pair.margin, touch)) keep(touch, none);
       continue;
@@ -178,7 +203,7 @@ void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>
     // A capsule against a box: the sphere at its point nearest the box, and
     // the sphere at its other end when that one touches too (a capsule
     // lying along a face), see docs/tasks/antmaze.md.
-    const Vec3 axis = column(pose.geom_rot[pair.ant_geom], 2);
+    const Vec3 axis = pose.geom_axis[pair.ant_geom];
     const Vec3 half = scale(axis, geom.half_length);
     const Vec3 local_centre = rotate_back(world.rot, sub(centre, world.pos));
     const double t = nearest_on_segment(local_centre, rotate_back(world.rot, half), world.half_size);

@@ -40,9 +40,9 @@ Spatial cross_force(const Spatial& v, const Spatial& f) {
 // A rigid body's inertia about p: the rotational part (symmetric, 6 numbers
 // xx yy zz xy xz yz), the first moment h = m (c - p), the mass.
 struct Inertia {
-  std::array<double, 6> rotational{};
-  Vec3 moment{};
-  double mass = 0;
+  std::array<double, 6> rotational;
+  Vec3 moment;
+  double mass;
   void include(const Inertia& o) {
     for (int k = 0; k < 6; ++k) rotational[k] += o.rotational[k];
     for (int k = 0; k < 3; ++k) moment[k] += o.moment[k];
@@ -57,19 +57,20 @@ struct Inertia {
   }
 };
 
-Inertia body_inertia(const AntBody& body, const Mat3& principal, const Vec3& offset) {
+// The body's inertia R I R' about its centre (I in its own frame, R its
+// rotation), then about p by the parallel-axis term m (|r|^2 E - r r').
+Inertia body_inertia(const AntBody& body, const Mat3& r, const Vec3& offset) {
+  const auto& i = body.inertia;
+  const double local[9] = {i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]};
+  double ri[9];
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) ri[3 * a + c] = r[3 * a] * local[c] + r[3 * a + 1] * local[3 + c] + r[3 * a + 2] * local[6 + c];
+  const auto entry = [&](int a, int c) { return ri[3 * a] * r[3 * c] + ri[3 * a + 1] * r[3 * c + 1] + ri[3 * a + 2] * r[3 * c + 2]; };
   Inertia inertia;
-  inertia.mass = body.mass;
-  inertia.moment = scale(offset, body.mass);
-  // R diag(I) R^T, then the parallel-axis term m (|r|^2 E - r r^T).
-  const Mat3& r = principal;
-  const auto entry = [&](int a, int b) {
-    double s = 0;
-    for (int k = 0; k < 3; ++k) s += r[3 * a + k] * body.inertia[k] * r[3 * b + k];
-    return s;
-  };
   const double rr = dot(offset, offset), m = body.mass;
   const Vec3& o = offset;
+  inertia.mass = m;
+  inertia.moment = scale(offset, m);
   inertia.rotational = {entry(0, 0) + m * (rr - o[0] * o[0]), entry(1, 1) + m * (rr - o[1] * o[1]),
                         entry(2, 2) + m * (rr - o[2] * o[2]), entry(0, 1) - m * o[0] * o[1],
                         entry(0, 2) - m * o[0] * o[2],        entry(1, 2) - m * o[1] * o[2]};
@@ -79,6 +80,7 @@ Inertia body_inertia(const AntBody& body, const Mat3& principal, const Vec3& off
 }  // namespace
 
 AntTree::AntTree(const SoaAntModel& model) : bodies(static_cast<int>(model.bodies.size())) {
+  for (int k = 0; k < kDofs; ++k) dof_index[k] = k;
   for (int b = 0; b < bodies; ++b) {
     const AntBody& body = model.bodies[b];
     const int above = body.parent < 0 ? -1 : last_dof[body.parent];
@@ -91,6 +93,8 @@ AntTree::AntTree(const SoaAntModel& model) : bodies(static_cast<int>(model.bodie
     } else {
       last_dof[b] = above;
     }
+    chain_length[b] = 0;
+    for (int j = last_dof[b]; j >= 0; j = dof_parent[j]) chain[b][chain_length[b]++] = j;
   }
 }
 
@@ -110,13 +114,12 @@ void compute_pose(const SoaAntModel& model, double* qpos, AntPose& pose) {
       pos = add(pose.xpos[body.parent], rotate(pose.xrot[body.parent], body.pos));
       quat = multiply(pose.xquat[body.parent], body.quat);
       if (body.dof >= 0) {
-        const Mat3 frame = to_matrix(quat);
-        const Vec3 anchor = add(pos, rotate(frame, body.anchor));
-        pose.hinge_axis[b] = rotate(frame, body.axis);
-        pose.hinge_anchor[b] = anchor;
+        const Vec3 offset = rotate(to_matrix(quat), body.anchor);
+        pose.hinge_anchor[b] = add(pos, offset);
         const int q = body.qpos;
         quat = multiply(quat, axis_angle(body.axis, qpos[q] - model.qpos0[q]));
-        pos = add(pos, sub(sub(anchor, pos), rotate(to_matrix(quat), body.anchor)));
+        // The rotation about the anchor moves the body's origin unless the anchor is at it.
+        if (body.anchor != Vec3{0, 0, 0}) pos = add(pos, sub(offset, rotate(to_matrix(quat), body.anchor)));
       }
     }
     normalize(quat);
@@ -124,14 +127,17 @@ void compute_pose(const SoaAntModel& model, double* qpos, AntPose& pose) {
     pose.xquat[b] = quat;
     pose.xrot[b] = to_matrix(quat);
     pose.com[b] = add(pos, rotate(pose.xrot[b], body.ipos));
+    // The hinge turns about its own axis: the axis is the same before and after.
+    if (body.dof >= 0 && body.parent >= 0) pose.hinge_axis[b] = rotate(pose.xrot[b], body.axis);
   }
   const std::size_t geoms = model.ant_geoms.size();
   pose.geom_pos.resize(geoms);
-  pose.geom_rot.resize(geoms);
+  pose.geom_axis.resize(geoms);
   for (std::size_t g = 0; g < geoms; ++g) {
     const AntGeom& geom = model.ant_geoms[g];
-    pose.geom_pos[g] = add(pose.xpos[geom.body], rotate(pose.xrot[geom.body], geom.pos));
-    pose.geom_rot[g] = to_matrix(multiply(pose.xquat[geom.body], geom.quat));
+    const Mat3& r = pose.xrot[geom.body];
+    pose.geom_pos[g] = add(pose.xpos[geom.body], rotate(r, geom.pos));
+    if (geom.shape == AntShape::capsule) pose.geom_axis[g] = rotate(r, geom.axis);
   }
 }
 
@@ -160,13 +166,13 @@ void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose
   std::array<Inertia, kMaxBodies> own, composite;
   for (int b = 0; b < bodies; ++b) {
     const AntBody& body = model.bodies[b];
-    own[b] = body_inertia(body, to_matrix(multiply(pose.xquat[b], body.iquat)), sub(pose.com[b], p));
+    own[b] = body_inertia(body, pose.xrot[b], sub(pose.com[b], p));
     composite[b] = own[b];
   }
   for (int b = bodies - 1; b > 0; --b) composite[model.bodies[b].parent].include(composite[b]);
 
-  // M(i, j) = cdof_j . (composite(body of i) cdof_i), j on i's path to the root.
-  s.mass.fill(0);
+  // M(i, j) = cdof_j . (composite(body of i) cdof_i), j on i's path to the root
+  // (the other entries stay 0 from the construction).
   for (int i = 0; i < kDofs; ++i) {
     const Spatial force = composite[model.dof_body[i]].times(s.cdof[i]);
     for (int j = i; j >= 0; j = tree.dof_parent[j]) {
@@ -216,8 +222,12 @@ void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose
     if (motor.force_limited) force = std::clamp(force, motor.force_lower, motor.force_upper);
     s.force[motor.dof] += motor.gear * force;
   }
-  cholesky(s.mass, s.mass_factor);
-  cholesky_solve(s.mass_factor, s.force.data(), s.qacc_smooth.data());
+}
+
+void smooth_acceleration(const AntTree& tree, const AntSmooth& smooth, double* qacc) {
+  DofMatrix factor = smooth.mass;
+  tree_factor(tree, factor);
+  tree_solve(tree, factor, smooth.force.data(), qacc);
 }
 
 void point_jacobian(const AntTree& tree, const AntSmooth& smooth, int body, const Vec3& world_point, double* jacobian) {
@@ -230,29 +240,33 @@ void point_jacobian(const AntTree& tree, const AntSmooth& smooth, int body, cons
   }
 }
 
-void cholesky(const DofMatrix& a, DofMatrix& l) {
-  for (int i = 0; i < kDofs; ++i) {
-    for (int j = 0; j <= i; ++j) {
-      double sum = a[i * kDofs + j];
-      for (int k = 0; k < j; ++k) sum -= l[i * kDofs + k] * l[j * kDofs + k];
-      l[i * kDofs + j] = i == j ? std::sqrt(std::max(sum, kMinValue)) : sum / l[j * kDofs + j];
+void tree_factor(const AntTree& tree, DofMatrix& a) {
+  for (int k = kDofs - 1; k >= 0; --k) {
+    const double pivot = a[k * kDofs + k];
+    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) {
+      const double ratio = a[k * kDofs + i] / pivot;
+      for (int j = i; j >= 0; j = tree.dof_parent[j]) a[i * kDofs + j] -= ratio * a[k * kDofs + j];
+      a[k * kDofs + i] = ratio;
     }
-    for (int j = i + 1; j < kDofs; ++j) l[i * kDofs + j] = 0;
   }
 }
 
-void cholesky_solve(const DofMatrix& l, const double* b, double* x) {
-  std::array<double, kDofs> y;
-  for (int i = 0; i < kDofs; ++i) {
-    double sum = b[i];
-    for (int k = 0; k < i; ++k) sum -= l[i * kDofs + k] * y[k];
-    y[i] = sum / l[i * kDofs + i];
-  }
-  for (int i = kDofs - 1; i >= 0; --i) {
-    double sum = y[i];
-    for (int k = i + 1; k < kDofs; ++k) sum -= l[k * kDofs + i] * x[k];
-    x[i] = sum / l[i * kDofs + i];
-  }
+void tree_solve(const AntTree& tree, const DofMatrix& f, const double* b, double* x) {
+  std::copy_n(b, kDofs, x);
+  for (int k = kDofs - 1; k >= 0; --k)  // x = L'^-1 b
+    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) x[i] -= f[k * kDofs + i] * x[k];
+  for (int k = 0; k < kDofs; ++k) x[k] /= f[k * kDofs + k];
+  for (int k = 0; k < kDofs; ++k)  // x = L^-1 x
+    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) x[k] -= f[k * kDofs + i] * x[i];
+}
+
+void tree_multiply(const AntTree& tree, const DofMatrix& a, const double* x, double* result) {
+  for (int k = 0; k < kDofs; ++k) result[k] = a[k * kDofs + k] * x[k];
+  for (int k = 0; k < kDofs; ++k)
+    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) {
+      result[k] += a[k * kDofs + i] * x[i];
+      result[i] += a[k * kDofs + i] * x[k];
+    }
 }
 
 }  // namespace serene::antmaze::soa

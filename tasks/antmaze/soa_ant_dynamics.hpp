@@ -2,7 +2,10 @@
 // The smooth dynamics of one ant in generalised coordinates (docs/tasks/antmaze.md,
 // "The SoA backend"): forward kinematics of the fixed tree, the joint-space
 // mass matrix by composite rigid bodies, the bias forces by recursive
-// Newton-Euler, damping, armature and the motors; then M qacc_smooth = f.
+// Newton-Euler, damping, armature and the motors: M and the force f of
+// M qacc = f + J' force. M factors on the tree's own sparsity (every dof
+// couples only with the dofs on its path to the root), and so does M + J' D J
+// of the constraint solve, whose rows each move one body.
 // Spatial vectors are [angular; linear], world-aligned, about one point p per
 // evaluation, the torso's origin (MuJoCo takes the ant's centre of mass: the
 // same mechanics, another rounding).
@@ -16,12 +19,16 @@ namespace serene::antmaze::soa {
 using Spatial = std::array<double, 6>;
 using DofMatrix = std::array<double, kDofs * kDofs>;  // row-major
 
-// What the tree tells of itself once: each dof's body and the dofs that move each body.
+// What the tree tells of itself once: the dofs that move each body.
 struct AntTree {
   explicit AntTree(const SoaAntModel& model);
   int bodies = 0;
   std::array<int, kDofs> dof_parent{};  // the previous dof on the path to the root, -1 at the root
   std::array<int, kMaxBodies> last_dof{};  // the deepest dof that moves the body
+  // The dofs that move body b, the deepest first: chain[b][0 .. chain_length[b]).
+  std::array<std::array<int, kDofs>, kMaxBodies> chain{};
+  std::array<int, kMaxBodies> chain_length{};
+  std::array<int, kDofs> dof_index{};  // {0, 1, ..., 13}: dof k alone is dof_index[k .. k + 1)
 };
 
 // Poses of one ant's bodies and geoms.
@@ -32,7 +39,7 @@ struct AntPose {
   std::array<Vec3, kMaxBodies> com{};  // centres of mass
   std::array<Vec3, kMaxBodies> hinge_axis{}, hinge_anchor{};  // in the world
   std::vector<Vec3> geom_pos;
-  std::vector<Mat3> geom_rot;
+  std::vector<Vec3> geom_axis;  // capsules' axes
 };
 
 // Normalises the torso's quaternion in qpos (as MuJoCo's kinematics does), then the poses.
@@ -44,9 +51,7 @@ struct AntSmooth {
   std::array<Spatial, kDofs> cdof{};     // each dof's motion about p
   std::array<Spatial, kMaxBodies> velocity{};  // each body's, about p
   DofMatrix mass{};                      // M, armature included
-  DofMatrix mass_factor{};               // its Cholesky factor L (lower), M = L L^T
   std::array<double, kDofs> force{};     // f: motors, damping, minus bias (gravity, Coriolis)
-  std::array<double, kDofs> qacc_smooth{};
 };
 
 void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose& pose, const double* qvel,
@@ -56,8 +61,14 @@ void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose
 // fixed to ant body `body`.
 void point_jacobian(const AntTree& tree, const AntSmooth& smooth, int body, const Vec3& world_point, double* jacobian);
 
-// Dense Cholesky of an SPD kDofs matrix (lower factor) and its solve.
-void cholesky(const DofMatrix& a, DofMatrix& factor);
-void cholesky_solve(const DofMatrix& factor, const double* b, double* x);
+// The unconstrained acceleration M^-1 f (MuJoCo's qacc_smooth).
+void smooth_acceleration(const AntTree& tree, const AntSmooth& smooth, double* qacc);
+
+// A = L' D L in place for an SPD matrix with the tree's sparsity (L unit
+// lower triangular in the strict lower part, D on the diagonal), its solve,
+// and the product A x, each touching only the tree's entries.
+void tree_factor(const AntTree& tree, DofMatrix& a);
+void tree_solve(const AntTree& tree, const DofMatrix& factor, const double* b, double* x);
+void tree_multiply(const AntTree& tree, const DofMatrix& a, const double* x, double* result);
 
 }  // namespace serene::antmaze::soa

@@ -99,8 +99,17 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
     body.quat = quat(m.body_quat + 4 * b);
     body.mass = m.body_mass[b];
     body.ipos = vec3(m.body_ipos + 3 * b);
-    body.iquat = quat(m.body_iquat + 4 * b);
-    body.inertia = vec3(m.body_inertia + 3 * b);
+    {  // R diag(I) R' of the principal frame R = iquat
+      mjtNum r[9];
+      mju_quat2Mat(r, m.body_iquat + 4 * b);
+      const mjtNum* principal = m.body_inertia + 3 * b;
+      const auto entry = [&](int a, int c) {
+        double sum = 0;
+        for (int k = 0; k < 3; ++k) sum += r[3 * a + k] * principal[k] * r[3 * c + k];
+        return sum;
+      };
+      body.inertia = {entry(0, 0), entry(1, 1), entry(2, 2), entry(0, 1), entry(0, 2), entry(1, 2)};
+    }
     body.invweight_translation = m.body_invweight0[2 * b];
     if (b != root) {
       if (m.body_jntnum[b] > 1) unsupported("body " + name_of(m, mjOBJ_BODY, b) + " with more than one joint");
@@ -169,7 +178,9 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
       AntGeom geom;
       geom.body = body;
       geom.pos = vec3(m.geom_pos + 3 * g);
-      geom.quat = quat(m.geom_quat + 4 * g);
+      mjtNum frame[9];
+      mju_quat2Mat(frame, m.geom_quat + 4 * g);
+      geom.axis = {frame[2], frame[5], frame[8]};
       geom.bound = m.geom_rbound[g];
       geom.radius = size[0];
       if (m.geom_type[g] == mjGEOM_SPHERE || (m.geom_type[g] == mjGEOM_ELLIPSOID && size[1] == size[0] &&
@@ -217,6 +228,7 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
     pair.gap = gap;
     pair.softness = softness(m, solref, solimp, "the contact of " + names);
     pairs.push_back(pair);
+    world_geoms[pair.world_geom].margin = std::max(world_geoms[pair.world_geom].margin, margin);
   };
   if (m.opt.collision == mjCOL_PAIR) {
     for (int p = 0; p < m.npair; ++p)

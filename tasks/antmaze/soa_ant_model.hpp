@@ -43,9 +43,8 @@ struct AntBody {
   Vec3 anchor{};
   double qpos0 = 0;       // the hinge's reference angle
   double mass = 0;
-  Vec3 ipos{};            // centre of mass and principal frame of inertia, body frame
-  Quat iquat{1, 0, 0, 0};
-  Vec3 inertia{};         // principal moments
+  Vec3 ipos{};            // centre of mass, body frame
+  std::array<double, 6> inertia{};  // about the centre of mass, body frame: xx yy zz xy xz yz
   double invweight_translation = 0;  // MuJoCo's body_invweight0, for contact softness
 };
 
@@ -75,7 +74,7 @@ struct AntGeom {
   double radius = 0, half_length = 0;  // half_length: capsules only
   double bound = 0;                    // MuJoCo's bounding-sphere radius
   Vec3 pos{};                          // in the body's frame
-  Quat quat{1, 0, 0, 0};
+  Vec3 axis{};                         // a capsule's axis (its frame's z), in the body's frame
 };
 
 struct WorldGeom {
@@ -84,6 +83,7 @@ struct WorldGeom {
   Mat3 rot{};            // its frame in the world; a plane's normal is the third column
   Vec3 half_size{};      // boxes
   double bound = 0;
+  double margin = 0;     // the largest margin of its pairs
 };
 
 // One ant geom against one world geom, with what MuJoCo resolves for it.

@@ -12,11 +12,13 @@ namespace {
 
 constexpr int kMaxNewtonIterations = 100;  // MuJoCo's default; a few suffice
 
-void add_row(ConstraintRows& rows, const double* jacobian, const double* qvel, const Softness& softness, double imp,
-             double pos, double margin, double regularisation) {
+void add_row(ConstraintRows& rows, const double* jacobian, const int* dofs, int dof_count, const double* qvel,
+             const Softness& softness, double imp, double pos, double margin, double regularisation) {
   double velocity = 0;
-  for (int k = 0; k < kDofs; ++k) velocity += jacobian[k] * qvel[k];
+  for (int k = 0; k < dof_count; ++k) velocity += jacobian[dofs[k]] * qvel[dofs[k]];
   rows.jacobian.insert(rows.jacobian.end(), jacobian, jacobian + kDofs);
+  rows.dofs.push_back(dofs);
+  rows.dof_count.push_back(dof_count);
   rows.aref.push_back(-softness.damping * velocity - softness.stiffness * imp * (pos - margin));
   rows.weight.push_back(1 / regularisation);
   ++rows.count;
@@ -25,16 +27,6 @@ void add_row(ConstraintRows& rows, const double* jacobian, const double* qvel, c
 // (1 - d) / d times MuJoCo's approximate inverse inertia of the row.
 double regularisation(double imp, double inverse_inertia) {
   return std::max(kMinValue, (1 - imp) * inverse_inertia / imp);
-}
-
-double mass_dot(const DofMatrix& m, const double* a, const double* b) {
-  double sum = 0;
-  for (int i = 0; i < kDofs; ++i) {
-    double row = 0;
-    for (int j = 0; j < kDofs; ++j) row += m[i * kDofs + j] * b[j];
-    sum += a[i] * row;
-  }
-  return sum;
 }
 
 }  // namespace
@@ -67,13 +59,16 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
       std::fill(row, row + kDofs, 0.0);
       row[limit.dof] = -side;
       const double imp = impedance(limit.softness, dist, limit.margin);
-      add_row(rows, row, qvel, limit.softness, imp, dist, limit.margin, regularisation(imp, limit.invweight));
+      add_row(rows, row, &tree.dof_index[limit.dof], 1, qvel, limit.softness, imp, dist, limit.margin,
+              regularisation(imp, limit.invweight));
     }
   }
   double point[3 * kDofs], frame_rows[3][kDofs];
   for (const Contact& contact : contacts) {
     const ContactPair& pair = model.pairs[contact.pair];
     const int body = model.ant_geoms[pair.ant_geom].body;
+    const int* dofs = tree.chain[body].data();
+    const int dof_count = tree.chain_length[body];
     point_jacobian(tree, smooth, body, contact.pos, point);
     // Rows of frame (J_geom2 - J_geom1): the world does not move.
     const double sign = pair.ant_first ? -1 : 1;
@@ -85,7 +80,8 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
     const double imp = impedance(pair.softness, contact.dist, margin);
     const double translation = model.bodies[body].invweight_translation;
     if (pair.condim == 1) {
-      add_row(rows, frame_rows[0], qvel, pair.softness, imp, contact.dist, margin, regularisation(imp, translation));
+      add_row(rows, frame_rows[0], dofs, dof_count, qvel, pair.softness, imp, contact.dist, margin,
+              regularisation(imp, translation));
       continue;
     }
     // Pyramid edges n +- mu_k t_k, all with MuJoCo's common R: 2 mu^2 R_0,
@@ -95,17 +91,16 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
     for (int k = 0; k < 2; ++k)
       for (double direction : {1.0, -1.0}) {
         for (int j = 0; j < kDofs; ++j) row[j] = frame_rows[0][j] + direction * pair.friction[k] * frame_rows[1 + k][j];
-        add_row(rows, row, qvel, pair.softness, imp, contact.dist, margin, 2 * mu2 * first);
+        add_row(rows, row, dofs, dof_count, qvel, pair.softness, imp, contact.dist, margin, 2 * mu2 * first);
       }
   }
 }
 
-int solve_constraints(const AntSmooth& smooth, const ConstraintRows& rows, const double* warm, double* qacc,
-                      SolverScratch& s) {
+int solve_constraints(const AntTree& tree, const AntSmooth& smooth, const ConstraintRows& rows, const double* warm,
+                      double* qacc, SolverScratch& s) {
   const int n = rows.count;
-  const double* smooth_qacc = smooth.qacc_smooth.data();
   if (n == 0) {
-    std::copy_n(smooth_qacc, kDofs, qacc);
+    smooth_acceleration(tree, smooth, qacc);
     return 0;
   }
   s.jar.resize(n);
@@ -114,82 +109,56 @@ int solve_constraints(const AntSmooth& smooth, const ConstraintRows& rows, const
   s.order.resize(n);
   s.active.resize(n);
   const auto row = [&](int i) { return rows.jacobian.data() + static_cast<std::size_t>(i) * kDofs; };
-  const auto update_jar = [&](const double* a) {
-    for (int i = 0; i < n; ++i) {
-      double v = -rows.aref[i];
-      for (int k = 0; k < kDofs; ++k) v += row(i)[k] * a[k];
-      s.jar[i] = v;
-    }
+  const auto row_dot = [&](int i, const double* v) {
+    const double* j = row(i);
+    const int* dofs = rows.dofs[i];
+    double sum = 0;
+    for (int k = 0; k < rows.dof_count[i]; ++k) sum += j[dofs[k]] * v[dofs[k]];
+    return sum;
   };
-  const auto constraint_cost = [&]() {
-    double cost = 0;
-    for (int i = 0; i < n; ++i)
-      if (s.jar[i] < 0) cost += 0.5 * rows.weight[i] * s.jar[i] * s.jar[i];
-    return cost;
-  };
+  std::copy_n(warm, kDofs, qacc);
+  for (int i = 0; i < n; ++i) s.jar[i] = row_dot(i, qacc) - rows.aref[i];
 
-  // MuJoCo's warm start: the better of the last solution and the smooth acceleration.
-  double delta[kDofs];
-  update_jar(warm);
-  for (int k = 0; k < kDofs; ++k) delta[k] = warm[k] - smooth_qacc[k];
-  const double warm_cost = constraint_cost() + 0.5 * mass_dot(smooth.mass, delta, delta);
-  update_jar(smooth_qacc);
-  const double smooth_cost = constraint_cost();
-  std::copy_n(warm_cost > smooth_cost ? smooth_qacc : warm, kDofs, qacc);
-  update_jar(qacc);
-
-  DofMatrix hessian, factor;
-  double gradient[kDofs], direction[kDofs], mass_delta[kDofs], mass_direction[kDofs];
+  DofMatrix hessian;
+  double gradient[kDofs], direction[kDofs], mass_qacc[kDofs], mass_direction[kDofs];
+  tree_multiply(tree, smooth.mass, qacc, mass_qacc);
   for (int iteration = 1; iteration <= kMaxNewtonIterations; ++iteration) {
-    // Gradient and Hessian on the rows active now (J a < aref).
-    for (int k = 0; k < kDofs; ++k) delta[k] = qacc[k] - smooth_qacc[k];
-    for (int i = 0; i < kDofs; ++i) {
-      double v = 0;
-      for (int j = 0; j < kDofs; ++j) v += smooth.mass[i * kDofs + j] * delta[j];
-      mass_delta[i] = v;
-      gradient[i] = v;
-    }
+    // Gradient M a - f + J' D jar and Hessian M + J' D J on the rows active now (J a < aref).
+    for (int k = 0; k < kDofs; ++k) gradient[k] = mass_qacc[k] - smooth.force[k];
     hessian = smooth.mass;
     for (int r = 0; r < n; ++r) {
       s.active[r] = s.jar[r] < 0;
       if (!s.active[r]) continue;
       const double* j = row(r);
+      const int* dofs = rows.dofs[r];
+      const int count = rows.dof_count[r];
       const double w = rows.weight[r];
-      for (int a = 0; a < kDofs; ++a) {
-        if (j[a] == 0) continue;
-        gradient[a] += w * s.jar[r] * j[a];
-        const double wa = w * j[a];
-        for (int b = 0; b <= a; ++b) hessian[a * kDofs + b] += wa * j[b];
+      // dofs run from the deepest to the root: dofs[b] is an ancestor of dofs[a] for b > a.
+      for (int a = 0; a < count; ++a) {
+        const int da = dofs[a];
+        gradient[da] += w * s.jar[r] * j[da];
+        const double wa = w * j[da];
+        for (int b = a; b < count; ++b) hessian[da * kDofs + dofs[b]] += wa * j[dofs[b]];
       }
     }
-    for (int a = 0; a < kDofs; ++a)
-      for (int b = 0; b < a; ++b) hessian[b * kDofs + a] = hessian[a * kDofs + b];
-    cholesky(hessian, factor);
-    cholesky_solve(factor, gradient, direction);
+    tree_factor(tree, hessian);
+    tree_solve(tree, hessian, gradient, direction);
     for (double& d : direction) d = -d;
     if (!std::isfinite(direction[0] + direction[kDofs - 1])) return -1;
 
     // Exact line search: cost'(alpha) is piecewise linear and nondecreasing,
     // kinked where a row's J a - aref crosses 0.
-    for (int i = 0; i < kDofs; ++i) {
-      double v = 0;
-      for (int j = 0; j < kDofs; ++j) v += smooth.mass[i * kDofs + j] * direction[j];
-      mass_direction[i] = v;
-    }
+    tree_multiply(tree, smooth.mass, direction, mass_direction);
     double slope = 0, curvature = 0;
     for (int k = 0; k < kDofs; ++k) {
-      slope += direction[k] * mass_delta[k];
+      slope += direction[k] * gradient[k];
       curvature += direction[k] * mass_direction[k];
     }
     int kinks = 0;
     for (int r = 0; r < n; ++r) {
-      double jd = 0;
-      for (int k = 0; k < kDofs; ++k) jd += row(r)[k] * direction[k];
+      const double jd = row_dot(r, direction);
       s.direction_rows[r] = jd;
-      if (s.active[r]) {
-        slope += rows.weight[r] * jd * s.jar[r];
-        curvature += rows.weight[r] * jd * jd;
-      }
+      if (s.active[r]) curvature += rows.weight[r] * jd * jd;
       // A row changes state at alpha = -jar / jd > 0.
       if (jd != 0 && (s.active[r] ? jd > 0 : jd < 0)) {
         s.breaks[r] = -s.jar[r] / jd;
@@ -213,9 +182,12 @@ int solve_constraints(const AntSmooth& smooth, const ConstraintRows& rows, const
       curvature += sign * w * jd * jd;
       crossed = true;
     }
-    for (int k = 0; k < kDofs; ++k) qacc[k] += alpha * direction[k];
     if (!std::isfinite(alpha)) return -1;
-    update_jar(qacc);
+    for (int k = 0; k < kDofs; ++k) {
+      qacc[k] += alpha * direction[k];
+      mass_qacc[k] += alpha * mass_direction[k];
+    }
+    for (int r = 0; r < n; ++r) s.jar[r] += alpha * s.direction_rows[r];
     if (!crossed) return iteration;  // the Newton step stayed on its piece: the minimum
   }
   return kMaxNewtonIterations;

@@ -7,7 +7,9 @@
 //
 // a strictly convex piecewise quadratic, solved exactly by Newton's method
 // with an exact line search (MuJoCo's Newton stops within its tolerance of
-// the same minimum).
+// the same minimum). The Gauss term is written with f = M a_smooth, so the
+// solve needs no a_smooth; it starts from the last solution (MuJoCo starts
+// from the better of that and a_smooth: the same minimum, other iterations).
 #include <vector>
 
 #include "tasks/antmaze/soa_ant_collide.hpp"
@@ -17,11 +19,15 @@ namespace serene::antmaze::soa {
 
 struct ConstraintRows {
   int count = 0;
-  std::vector<double> jacobian;  // count x kDofs
+  std::vector<double> jacobian;  // count x kDofs, zero outside the row's dofs
+  std::vector<const int*> dofs;  // the dofs a row moves (AntTree's chain or dof_index)
+  std::vector<int> dof_count;
   std::vector<double> aref, weight;  // reference acceleration, D = 1 / R
   void clear() {
     count = 0;
     jacobian.clear();
+    dofs.clear();
+    dof_count.clear();
     aref.clear();
     weight.clear();
   }
@@ -35,7 +41,7 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
 
 // Scratch of the solve, reused.
 struct SolverScratch {
-  std::vector<double> jar, direction_rows;
+  std::vector<double> jar, direction_rows;  // J a - aref, J d
   std::vector<double> breaks;
   std::vector<int> order;
   std::vector<unsigned char> active;
@@ -43,7 +49,7 @@ struct SolverScratch {
 
 // qacc from `warm` (the last solution, or anything): the minimiser above.
 // Returns the Newton iterations, or -1 if it met a non-finite value.
-int solve_constraints(const AntSmooth& smooth, const ConstraintRows& rows, const double* warm, double* qacc,
-                      SolverScratch& scratch);
+int solve_constraints(const AntTree& tree, const AntSmooth& smooth, const ConstraintRows& rows, const double* warm,
+                      double* qacc, SolverScratch& scratch);
 
 }  // namespace serene::antmaze::soa
