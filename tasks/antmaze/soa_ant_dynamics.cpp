@@ -13,19 +13,11 @@ Vec3 angular(const Spatial& s) { return {s[0], s[1], s[2]}; }
 Vec3 linear(const Spatial& s) { return {s[3], s[4], s[5]}; }
 Spatial spatial(const Vec3& a, const Vec3& l) { return {a[0], a[1], a[2], l[0], l[1], l[2]}; }
 Spatial add6(const Spatial& a, const Spatial& b) {
-  Spatial r;
-  for (int k = 0; k < 6; ++k) r[k] = a[k] + b[k];
-  return r;
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3], a[4] + b[4], a[5] + b[5]};
 }
-Spatial scaled(const Spatial& a, double s) {
-  Spatial r;
-  for (int k = 0; k < 6; ++k) r[k] = a[k] * s;
-  return r;
-}
+Spatial scaled(const Spatial& a, double s) { return {a[0] * s, a[1] * s, a[2] * s, a[3] * s, a[4] * s, a[5] * s}; }
 double dot6(const Spatial& a, const Spatial& b) {
-  double s = 0;
-  for (int k = 0; k < 6; ++k) s += a[k] * b[k];
-  return s;
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
 // v x m for motions, v x* f for forces.
 Spatial cross_motion(const Spatial& v, const Spatial& m) {
@@ -80,21 +72,30 @@ Inertia body_inertia(const AntBody& body, const Mat3& r, const Vec3& offset) {
 }  // namespace
 
 AntTree::AntTree(const SoaAntModel& model) : bodies(static_cast<int>(model.bodies.size())) {
-  for (int k = 0; k < kDofs; ++k) dof_index[k] = k;
+  // The dofs of a path from `deepest` up: hinges (index 6 on) until the torso's.
+  const auto path_from = [&](int deepest) {
+    DofPath path;
+    int j = deepest;
+    for (; j >= 6; j = dof_parent[j]) path.hinges[path.hinge_count++] = j;
+    path.torso = j + 1;
+    return path;
+  };
+  std::array<int, kMaxBodies> last_dof{};
   for (int b = 0; b < bodies; ++b) {
     const AntBody& body = model.bodies[b];
-    const int above = body.parent < 0 ? -1 : last_dof[body.parent];
     if (body.parent < 0) {  // the free joint's six dofs, in a row
       for (int k = 0; k < 6; ++k) dof_parent[k] = k - 1;
       last_dof[b] = 5;
-    } else if (body.dof >= 0) {
-      dof_parent[body.dof] = above;
-      last_dof[b] = body.dof;
     } else {
-      last_dof[b] = above;
+      dof_parent[body.dof] = last_dof[body.parent];
+      last_dof[b] = body.dof;
     }
-    chain_length[b] = 0;
-    for (int j = last_dof[b]; j >= 0; j = dof_parent[j]) chain[b][chain_length[b]++] = j;
+    moving[b] = path_from(last_dof[b]);
+  }
+  for (int k = 0; k < kDofs; ++k) {
+    above[k] = path_from(dof_parent[k]);
+    alone[k].hinges[0] = k;
+    alone[k].hinge_count = 1;
   }
 }
 
@@ -233,40 +234,79 @@ void smooth_acceleration(const AntTree& tree, const AntSmooth& smooth, double* q
 void point_jacobian(const AntTree& tree, const AntSmooth& smooth, int body, const Vec3& world_point, double* jacobian) {
   std::fill(jacobian, jacobian + 3 * kDofs, 0.0);
   const Vec3 arm = sub(world_point, smooth.point);
-  for (int j = tree.last_dof[body]; j >= 0; j = tree.dof_parent[j]) {
+  const auto column = [&](int j) {
     const Spatial& c = smooth.cdof[j];
     const Vec3 v = add(linear(c), cross(angular(c), arm));
     for (int k = 0; k < 3; ++k) jacobian[k * kDofs + j] = v[k];
-  }
+  };
+  const DofPath& path = tree.moving[body];
+  for (int p = 0; p < path.hinge_count; ++p) column(path.hinges[p]);
+  for (int j = 0; j < path.torso; ++j) column(j);
 }
 
+// Featherstone's LTDL: row k's entries are dof k's ancestors, whose own
+// ancestors are the rest of k's path, so the elimination stays on the tree.
 void tree_factor(const AntTree& tree, DofMatrix& a) {
   for (int k = kDofs - 1; k >= 0; --k) {
-    const double pivot = a[k * kDofs + k];
-    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) {
-      const double ratio = a[k * kDofs + i] / pivot;
-      for (int j = i; j >= 0; j = tree.dof_parent[j]) a[i * kDofs + j] -= ratio * a[k * kDofs + j];
-      a[k * kDofs + i] = ratio;
+    double* row_k = &a[k * kDofs];
+    const DofPath& up = tree.above[k];
+    const double inverse_pivot = 1 / row_k[k];
+    for (int p = 0; p < up.hinge_count; ++p) {
+      const int i = up.hinges[p];
+      double* row_i = &a[i * kDofs];
+      const double ratio = row_k[i] * inverse_pivot;
+      row_i[i] -= ratio * row_k[i];
+      for (int q = p + 1; q < up.hinge_count; ++q) row_i[up.hinges[q]] -= ratio * row_k[up.hinges[q]];
+      for (int j = 0; j < up.torso; ++j) row_i[j] -= ratio * row_k[j];
+      row_k[i] = ratio;
+    }
+    for (int i = up.torso - 1; i >= 0; --i) {
+      double* row_i = &a[i * kDofs];
+      const double ratio = row_k[i] * inverse_pivot;
+      for (int j = 0; j <= i; ++j) row_i[j] -= ratio * row_k[j];
+      row_k[i] = ratio;
     }
   }
 }
 
 void tree_solve(const AntTree& tree, const DofMatrix& f, const double* b, double* x) {
   std::copy_n(b, kDofs, x);
-  for (int k = kDofs - 1; k >= 0; --k)  // x = L'^-1 b
-    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) x[i] -= f[k * kDofs + i] * x[k];
+  for (int k = kDofs - 1; k >= 0; --k) {  // x = L'^-1 b
+    const double* row_k = &f[k * kDofs];
+    const DofPath& up = tree.above[k];
+    const double xk = x[k];
+    for (int p = 0; p < up.hinge_count; ++p) x[up.hinges[p]] -= row_k[up.hinges[p]] * xk;
+    for (int j = 0; j < up.torso; ++j) x[j] -= row_k[j] * xk;
+  }
   for (int k = 0; k < kDofs; ++k) x[k] /= f[k * kDofs + k];
-  for (int k = 0; k < kDofs; ++k)  // x = L^-1 x
-    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) x[k] -= f[k * kDofs + i] * x[i];
+  for (int k = 0; k < kDofs; ++k) {  // x = L^-1 x
+    const double* row_k = &f[k * kDofs];
+    const DofPath& up = tree.above[k];
+    double sum = x[k];
+    for (int p = 0; p < up.hinge_count; ++p) sum -= row_k[up.hinges[p]] * x[up.hinges[p]];
+    for (int j = 0; j < up.torso; ++j) sum -= row_k[j] * x[j];
+    x[k] = sum;
+  }
 }
 
 void tree_multiply(const AntTree& tree, const DofMatrix& a, const double* x, double* result) {
   for (int k = 0; k < kDofs; ++k) result[k] = a[k * kDofs + k] * x[k];
-  for (int k = 0; k < kDofs; ++k)
-    for (int i = tree.dof_parent[k]; i >= 0; i = tree.dof_parent[i]) {
-      result[k] += a[k * kDofs + i] * x[i];
-      result[i] += a[k * kDofs + i] * x[k];
+  for (int k = 0; k < kDofs; ++k) {
+    const double* row_k = &a[k * kDofs];
+    const DofPath& up = tree.above[k];
+    const double xk = x[k];
+    double sum = 0;
+    for (int p = 0; p < up.hinge_count; ++p) {
+      const int i = up.hinges[p];
+      sum += row_k[i] * x[i];
+      result[i] += row_k[i] * xk;
     }
+    for (int j = 0; j < up.torso; ++j) {
+      sum += row_k[j] * x[j];
+      result[j] += row_k[j] * xk;
+    }
+    result[k] += sum;
+  }
 }
 
 }  // namespace serene::antmaze::soa

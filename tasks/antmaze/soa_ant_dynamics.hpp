@@ -19,16 +19,23 @@ namespace serene::antmaze::soa {
 using Spatial = std::array<double, 6>;
 using DofMatrix = std::array<double, kDofs * kDofs>;  // row-major
 
-// What the tree tells of itself once: the dofs that move each body.
+// Dofs on one path towards the root: some hinge dofs, the deepest first, and
+// the torso's first `torso` dofs (0 .. torso - 1, which are contiguous, so
+// the loops over them are plain).
+struct DofPath {
+  std::array<int, kDofs> hinges{};
+  int hinge_count = 0;
+  int torso = 0;
+};
+
+// What the tree tells of itself once.
 struct AntTree {
   explicit AntTree(const SoaAntModel& model);
   int bodies = 0;
-  std::array<int, kDofs> dof_parent{};  // the previous dof on the path to the root, -1 at the root
-  std::array<int, kMaxBodies> last_dof{};  // the deepest dof that moves the body
-  // The dofs that move body b, the deepest first: chain[b][0 .. chain_length[b]).
-  std::array<std::array<int, kDofs>, kMaxBodies> chain{};
-  std::array<int, kMaxBodies> chain_length{};
-  std::array<int, kDofs> dof_index{};  // {0, 1, ..., 13}: dof k alone is dof_index[k .. k + 1)
+  std::array<int, kDofs> dof_parent{};   // the previous dof on the path to the root, -1 at the root
+  std::array<DofPath, kMaxBodies> moving{};  // the dofs that move body b
+  std::array<DofPath, kDofs> above{};    // dof k's ancestors
+  std::array<DofPath, kDofs> alone{};    // hinge dof k by itself
 };
 
 // Poses of one ant's bodies and geoms.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tasks/antmaze/mujoco_errors.hpp"
+#include "tasks/antmaze/soa_ant_math.hpp"
 
 namespace serene::antmaze::soa {
 
@@ -85,35 +86,42 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
   if (m.njnt < 1 || m.jnt_type[0] != mjJNT_FREE || m.body_jntnum[m.jnt_bodyid[0]] != 1)
     unsupported("a model whose first joint is not the torso's only, free, joint");
   const int root = m.jnt_bodyid[0];
+  // A body welded to its parent (no joint) moves with it: it is merged into
+  // it, its mass and inertia joined to the parent's, its geoms moved into the
+  // parent's frame. frame_pos, frame_quat: each MuJoCo body's frame in its merged body's.
   std::vector<int> ant_index(m.nbody, -1);
+  std::vector<Vec3> frame_pos(m.nbody, Vec3{0, 0, 0});
+  std::vector<Quat> frame_quat(m.nbody, Quat{1, 0, 0, 0});
+  struct MassPart {
+    double mass;
+    Vec3 com;
+    Mat3 inertia;  // about its own centre, in the merged body's frame
+  };
+  std::vector<std::vector<MassPart>> parts;
   for (int b = 0; b < m.nbody; ++b) {
-    if (b != root && (b == 0 || ant_index[m.body_parentid[b]] < 0)) {
+    const int parent = m.body_parentid[b];
+    if (b != root && (b == 0 || ant_index[parent] < 0)) {
       if (b != 0 && m.body_weldid[b] != 0) unsupported("moving body " + name_of(m, mjOBJ_BODY, b) + " outside the ant");
       continue;
     }
-    if (static_cast<int>(bodies.size()) == kMaxBodies) unsupported("an ant of more than 16 bodies");
-    ant_index[b] = static_cast<int>(bodies.size());
-    AntBody body;
-    body.parent = b == root ? -1 : ant_index[m.body_parentid[b]];
-    body.pos = vec3(m.body_pos + 3 * b);
-    body.quat = quat(m.body_quat + 4 * b);
-    body.mass = m.body_mass[b];
-    body.ipos = vec3(m.body_ipos + 3 * b);
-    {  // R diag(I) R' of the principal frame R = iquat
-      mjtNum r[9];
-      mju_quat2Mat(r, m.body_iquat + 4 * b);
-      const mjtNum* principal = m.body_inertia + 3 * b;
-      const auto entry = [&](int a, int c) {
-        double sum = 0;
-        for (int k = 0; k < 3; ++k) sum += r[3 * a + k] * principal[k] * r[3 * c + k];
-        return sum;
-      };
-      body.inertia = {entry(0, 0), entry(1, 1), entry(2, 2), entry(0, 1), entry(0, 2), entry(1, 2)};
-    }
-    body.invweight_translation = m.body_invweight0[2 * b];
-    if (b != root) {
-      if (m.body_jntnum[b] > 1) unsupported("body " + name_of(m, mjOBJ_BODY, b) + " with more than one joint");
-      if (m.body_jntnum[b] == 1) {
+    if (m.body_jntnum[b] > 1) unsupported("body " + name_of(m, mjOBJ_BODY, b) + " with more than one joint");
+    const Vec3 pos = b == root ? Vec3{0, 0, 0} : add(frame_pos[parent], rotate(to_matrix(frame_quat[parent]), vec3(m.body_pos + 3 * b)));
+    const Quat orientation = b == root ? Quat{1, 0, 0, 0} : multiply(frame_quat[parent], quat(m.body_quat + 4 * b));
+    if (b != root && m.body_jntnum[b] == 0) {
+      ant_index[b] = ant_index[parent];
+      frame_pos[b] = pos;
+      frame_quat[b] = orientation;
+    } else {
+      if (static_cast<int>(bodies.size()) == kMaxBodies) unsupported("an ant of more than 16 jointed bodies");
+      ant_index[b] = static_cast<int>(bodies.size());
+      AntBody body;
+      body.parent = b == root ? -1 : ant_index[parent];
+      body.pos = pos;
+      body.quat = orientation;
+      if (b == root) {
+        body.dof = 0;
+        if (m.jnt_stiffness[0] != 0) unsupported("stiffness on the free joint");
+      } else {
         const int j = m.body_jntadr[b];
         if (m.jnt_type[j] != mjJNT_HINGE) unsupported("joint " + name_of(m, mjOBJ_JOINT, j) + ": only hinges");
         body.dof = m.jnt_dofadr[j];
@@ -134,11 +142,35 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
           limits.push_back(limit);
         }
       }
-    } else {
-      body.dof = 0;
-      if (m.jnt_stiffness[0] != 0) unsupported("stiffness on the free joint");
+      bodies.push_back(body);
+      parts.emplace_back();
     }
-    bodies.push_back(body);
+    // Its mass, in the frame of the body it belongs to: R diag(I) R' with R its principal axes there.
+    const Mat3 axes = to_matrix(multiply(frame_quat[b], quat(m.body_iquat + 4 * b)));
+    const mjtNum* principal = m.body_inertia + 3 * b;
+    MassPart part{m.body_mass[b], add(frame_pos[b], rotate(to_matrix(frame_quat[b]), vec3(m.body_ipos + 3 * b))), {}};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k) part.inertia[3 * r + c] += axes[3 * r + k] * principal[k] * axes[3 * c + k];
+    parts[ant_index[b]].push_back(part);
+  }
+  // Each merged body's mass, centre and inertia about it (the parallel-axis theorem).
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    AntBody& body = bodies[i];
+    Vec3 moment{0, 0, 0};
+    for (const MassPart& part : parts[i]) {
+      body.mass += part.mass;
+      moment = add(moment, scale(part.com, part.mass));
+    }
+    body.ipos = body.mass > 0 ? scale(moment, 1 / body.mass) : Vec3{0, 0, 0};
+    Mat3 total{};
+    for (const MassPart& part : parts[i]) {
+      const Vec3 d = sub(part.com, body.ipos);
+      const double dd = dot(d, d);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) total[3 * r + c] += part.inertia[3 * r + c] + part.mass * ((r == c ? dd : 0) - d[r] * d[c]);
+    }
+    body.inertia = {total[0], total[4], total[8], total[1], total[2], total[5]};
   }
   for (int i = 0; i < kDofs; ++i) {
     armature[i] = m.dof_armature[i];
@@ -172,15 +204,14 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
   const StaticPoses poses(m);
   std::vector<int> geom_index(m.ngeom, -1);
   for (int g = 0; g < m.ngeom; ++g) {
-    const int body = ant_index[m.geom_bodyid[g]];
+    const int owner = m.geom_bodyid[g], body = ant_index[owner];
     const mjtNum* size = m.geom_size + 3 * g;
     if (body >= 0) {
       AntGeom geom;
       geom.body = body;
-      geom.pos = vec3(m.geom_pos + 3 * g);
-      mjtNum frame[9];
-      mju_quat2Mat(frame, m.geom_quat + 4 * g);
-      geom.axis = {frame[2], frame[5], frame[8]};
+      geom.pos = add(frame_pos[owner], rotate(to_matrix(frame_quat[owner]), vec3(m.geom_pos + 3 * g)));
+      geom.axis = column(to_matrix(multiply(frame_quat[owner], quat(m.geom_quat + 4 * g))), 2);
+      geom.invweight_translation = m.body_invweight0[2 * owner];
       geom.bound = m.geom_rbound[g];
       geom.radius = size[0];
       if (m.geom_type[g] == mjGEOM_SPHERE || (m.geom_type[g] == mjGEOM_ELLIPSOID && size[1] == size[0] &&

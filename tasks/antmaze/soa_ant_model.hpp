@@ -16,7 +16,7 @@ namespace serene::antmaze::soa {
 
 constexpr int kDofs = 14;      // the free torso (6) and 8 hinges
 constexpr int kPositions = 15; // the free joint's quaternion makes 7 of 6
-constexpr int kMaxBodies = 16; // the ant's moving bodies, welded legs included
+constexpr int kMaxBodies = 16; // the ant's jointed bodies
 
 using Vec3 = std::array<double, 3>;
 using Quat = std::array<double, 4>;  // w, x, y, z
@@ -31,8 +31,9 @@ struct Softness {
 };
 
 // A moving body of the ant, in MuJoCo's order (parents first). Body 0 is the
-// torso, on the free joint; every other body hangs on its parent with at most
-// one hinge.
+// torso, on the free joint; every other body hangs on its parent by one
+// hinge. Bodies welded to their parent (the ant's four upper legs) are part
+// of it: their mass and inertia are in its.
 struct AntBody {
   int parent = -1;        // index into the ant's bodies; -1 for the torso
   Vec3 pos{};             // in the parent's frame
@@ -45,7 +46,6 @@ struct AntBody {
   double mass = 0;
   Vec3 ipos{};            // centre of mass, body frame
   std::array<double, 6> inertia{};  // about the centre of mass, body frame: xx yy zz xy xz yz
-  double invweight_translation = 0;  // MuJoCo's body_invweight0, for contact softness
 };
 
 struct HingeLimit {
@@ -75,6 +75,7 @@ struct AntGeom {
   double bound = 0;                    // MuJoCo's bounding-sphere radius
   Vec3 pos{};                          // in the body's frame
   Vec3 axis{};                         // a capsule's axis (its frame's z), in the body's frame
+  double invweight_translation = 0;    // MuJoCo's body_invweight0 of its own body, for contact softness
 };
 
 struct WorldGeom {

@@ -12,13 +12,19 @@ namespace {
 
 constexpr int kMaxNewtonIterations = 100;  // MuJoCo's default; a few suffice
 
-void add_row(ConstraintRows& rows, const double* jacobian, const int* dofs, int dof_count, const double* qvel,
+// J v over the row's dofs only.
+double path_dot(const DofPath& path, const double* row, const double* v) {
+  double sum = 0;
+  for (int p = 0; p < path.hinge_count; ++p) sum += row[path.hinges[p]] * v[path.hinges[p]];
+  for (int j = 0; j < path.torso; ++j) sum += row[j] * v[j];
+  return sum;
+}
+
+void add_row(ConstraintRows& rows, const double* jacobian, const DofPath& dofs, const double* qvel,
              const Softness& softness, double imp, double pos, double margin, double regularisation) {
-  double velocity = 0;
-  for (int k = 0; k < dof_count; ++k) velocity += jacobian[dofs[k]] * qvel[dofs[k]];
+  const double velocity = path_dot(dofs, jacobian, qvel);
   rows.jacobian.insert(rows.jacobian.end(), jacobian, jacobian + kDofs);
-  rows.dofs.push_back(dofs);
-  rows.dof_count.push_back(dof_count);
+  rows.dofs.push_back(&dofs);
   rows.aref.push_back(-softness.damping * velocity - softness.stiffness * imp * (pos - margin));
   rows.weight.push_back(1 / regularisation);
   ++rows.count;
@@ -59,7 +65,7 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
       std::fill(row, row + kDofs, 0.0);
       row[limit.dof] = -side;
       const double imp = impedance(limit.softness, dist, limit.margin);
-      add_row(rows, row, &tree.dof_index[limit.dof], 1, qvel, limit.softness, imp, dist, limit.margin,
+      add_row(rows, row, tree.alone[limit.dof], qvel, limit.softness, imp, dist, limit.margin,
               regularisation(imp, limit.invweight));
     }
   }
@@ -67,8 +73,7 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
   for (const Contact& contact : contacts) {
     const ContactPair& pair = model.pairs[contact.pair];
     const int body = model.ant_geoms[pair.ant_geom].body;
-    const int* dofs = tree.chain[body].data();
-    const int dof_count = tree.chain_length[body];
+    const DofPath& dofs = tree.moving[body];
     point_jacobian(tree, smooth, body, contact.pos, point);
     // Rows of frame (J_geom2 - J_geom1): the world does not move.
     const double sign = pair.ant_first ? -1 : 1;
@@ -78,9 +83,9 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
                                    contact.frame[r][2] * point[2 * kDofs + k]);
     const double margin = pair.margin - pair.gap;
     const double imp = impedance(pair.softness, contact.dist, margin);
-    const double translation = model.bodies[body].invweight_translation;
+    const double translation = model.ant_geoms[pair.ant_geom].invweight_translation;
     if (pair.condim == 1) {
-      add_row(rows, frame_rows[0], dofs, dof_count, qvel, pair.softness, imp, contact.dist, margin,
+      add_row(rows, frame_rows[0], dofs, qvel, pair.softness, imp, contact.dist, margin,
               regularisation(imp, translation));
       continue;
     }
@@ -91,7 +96,7 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
     for (int k = 0; k < 2; ++k)
       for (double direction : {1.0, -1.0}) {
         for (int j = 0; j < kDofs; ++j) row[j] = frame_rows[0][j] + direction * pair.friction[k] * frame_rows[1 + k][j];
-        add_row(rows, row, dofs, dof_count, qvel, pair.softness, imp, contact.dist, margin, 2 * mu2 * first);
+        add_row(rows, row, dofs, qvel, pair.softness, imp, contact.dist, margin, 2 * mu2 * first);
       }
   }
 }
@@ -109,13 +114,7 @@ int solve_constraints(const AntTree& tree, const AntSmooth& smooth, const Constr
   s.order.resize(n);
   s.active.resize(n);
   const auto row = [&](int i) { return rows.jacobian.data() + static_cast<std::size_t>(i) * kDofs; };
-  const auto row_dot = [&](int i, const double* v) {
-    const double* j = row(i);
-    const int* dofs = rows.dofs[i];
-    double sum = 0;
-    for (int k = 0; k < rows.dof_count[i]; ++k) sum += j[dofs[k]] * v[dofs[k]];
-    return sum;
-  };
+  const auto row_dot = [&](int i, const double* v) { return path_dot(*rows.dofs[i], row(i), v); };
   std::copy_n(warm, kDofs, qacc);
   for (int i = 0; i < n; ++i) s.jar[i] = row_dot(i, qacc) - rows.aref[i];
 
@@ -129,16 +128,23 @@ int solve_constraints(const AntTree& tree, const AntSmooth& smooth, const Constr
     for (int r = 0; r < n; ++r) {
       s.active[r] = s.jar[r] < 0;
       if (!s.active[r]) continue;
+      // The lower triangle's entries (a, b) of the row's dofs, b an ancestor of a or a itself.
       const double* j = row(r);
-      const int* dofs = rows.dofs[r];
-      const int count = rows.dof_count[r];
-      const double w = rows.weight[r];
-      // dofs run from the deepest to the root: dofs[b] is an ancestor of dofs[a] for b > a.
-      for (int a = 0; a < count; ++a) {
-        const int da = dofs[a];
-        gradient[da] += w * s.jar[r] * j[da];
-        const double wa = w * j[da];
-        for (int b = a; b < count; ++b) hessian[da * kDofs + dofs[b]] += wa * j[dofs[b]];
+      const DofPath& path = *rows.dofs[r];
+      const double w = rows.weight[r], wjar = w * s.jar[r];
+      for (int p = 0; p < path.hinge_count; ++p) {
+        const int a = path.hinges[p];
+        double* h = &hessian[a * kDofs];
+        const double wa = w * j[a];
+        gradient[a] += wjar * j[a];
+        for (int q = p; q < path.hinge_count; ++q) h[path.hinges[q]] += wa * j[path.hinges[q]];
+        for (int b = 0; b < path.torso; ++b) h[b] += wa * j[b];
+      }
+      for (int a = 0; a < path.torso; ++a) {
+        double* h = &hessian[a * kDofs];
+        const double wa = w * j[a];
+        gradient[a] += wjar * j[a];
+        for (int b = 0; b <= a; ++b) h[b] += wa * j[b];
       }
     }
     tree_factor(tree, hessian);

@@ -20,14 +20,12 @@ namespace serene::antmaze::soa {
 struct ConstraintRows {
   int count = 0;
   std::vector<double> jacobian;  // count x kDofs, zero outside the row's dofs
-  std::vector<const int*> dofs;  // the dofs a row moves (AntTree's chain or dof_index)
-  std::vector<int> dof_count;
+  std::vector<const DofPath*> dofs;  // the dofs a row moves (AntTree's moving or alone)
   std::vector<double> aref, weight;  // reference acceleration, D = 1 / R
   void clear() {
     count = 0;
     jacobian.clear();
     dofs.clear();
-    dof_count.clear();
     aref.clear();
     weight.clear();
   }
