@@ -2,69 +2,73 @@
 """The paper's claims against a campaign's runs, with Mann-Whitney rank tests.
 
     paper_claims.py CAMPAIGN [--variants FOLDER] --out FOLDER
+    paper_claims.py --from RESULTS --out FOLDER
 
 CAMPAIGN is a serene_campaign folder of the paper's grid (docs/results/paper_budget
-was made from the 500 000-evaluation one). --variants names a folder of
-campaigns at one budget, one per sub-folder: `default` and the variants of the
-rules (docs/choices.md), each compared with `default` run by run. Writes into
---out: runs.csv (one row per complete run of every campaign read, every final
-metric), claims.md (the paper's claims, point by point, against ours) and, with
---variants, variants.md. Only complete runs are read; the unfinished ones are
-named on stderr. Needs Debian's python3-scipy.
+was made from the 500 000-evaluation one); a campaign folder inside it (with its own
+campaign.json, e.g. paper_budget/serene_sigma_distance) is read as a campaign of its own,
+set against the grid in claims.md's "Beyond the paper". --variants names a folder of
+campaigns at one budget, one per sub-folder: `default` and the variants of the rules
+(docs/choices.md), each compared with `default` run by run. --from reads instead the run
+records that `run_records.py collect` put into RESULTS (docs/results/paper_budget) and
+writes the same files, byte for byte. Writes into --out: runs.csv (one row per complete run
+of every campaign read, every final metric), claims.md (the paper's claims, point by point,
+against ours) and, with variants, variants.md. Only complete runs are read; the unfinished
+ones are named on stderr. Needs Debian's python3-scipy.
 """
 import argparse
-import math
 import os
-import statistics
 import sys
 
-from scipy.stats import mannwhitneyu
+from campaign_comparison import comparison_markdown, every_measure, variant_measures
+from rank_tests import compare, deviations_from_median, mean_sd
+from run_readings import (EARLY, PAPER, READINGS, RELEASED, THRESHOLD, areas, exploitation_by_area, first_reaching,
+                          reaching, reward_at, shares)
+from run_records import RecordsError, inputs_of
+from serene_results import campaign_folders_in, read_campaign, released_first_reaching, write_atomically
 
-from serene_results import budget_shares, budget_shares_by_phase, read_campaign, write_atomically
-
-# "Almost the maximum reward" (the maximum is 1): the level whose first crossing
-# dates when an area is exploited.
-THRESHOLD = 0.9
 # The harder reward area of each two-area task (docs/spec.md §2): HardMaze's area 0
 # is the far end of the maze, Curling's area 1 has half the radius of area 0. The
 # arm's three areas are equally easy.
 HARDER_AREA = {"hardmaze": 0, "curling": 1}
-# The evaluation count at which "in under 10^5 evaluations" and the pace of the
-# reward are read.
-EARLY = 100000
-ALPHA = 0.05
+BASELINES = ("ns", "nsga2", "me", "cmame", "rnd")
 
+INTRODUCTION = """# The paper's claims against our runs
 
-def areas(run):
-    return run["config"]["problem"]["reward_areas"]
+Each claim of the paper's §6 (docs/spec.md §6), per task: our values, mean ± sd over the
+seeds, and a Mann-Whitney test, one-sided where the claim is a comparison, two-sided where
+it claims no difference; a verdict at p < 0.05. Where the paper's text and the released
+analysis (the authors' code that drew the paper's figures) read a measure differently, the
+measure names its reading:
+- budget split: *paper's text*, each evaluation under the area that rewarded it, the
+  unrewarded ones as exploration; *released analysis*, SERENE's NS phase as exploration and
+  each of its bootstrap and emitter evaluations under its ancestor's area, whatever the
+  reward, and the baselines by reward;
+- reward over time: *paper's text*, the returned archives as they stood after that many
+  evaluations; *released analysis*, the final archives restricted to the policies evaluated
+  by then.
+
+Pace is the evaluations after which an area's max reward is at least %g; a run that never
+gets there ranks after every run that does, and the values show the runs that do. Spread
+("more variable") is tested on each run's absolute deviation from its algorithm's median,
+CMA-ME's against the other algorithm's, one-sided (a rank form of the Brown-Forsythe test);
+the values are mean ± sd. scipy takes the exact test without ties and the normal
+approximation with them.
+""" % THRESHOLD
+
+BEYOND = """## Beyond the paper
+
+The grid's runs (SERENE's σ_i applied per gene, the paper's formula) against each campaign
+kept in the grid's folder, whose flags the first column gives, on every measure: two-sided
+Mann-Whitney over the complete runs of each (`runs`: the grid's against the campaign's).
+
+"""
 
 
 def easier_areas(task, count):
     if task in HARDER_AREA:
         return [a for a in range(count) if a != HARDER_AREA[task]]
     return list(range(count))
-
-
-def value_at(run, name, evaluations):
-    """Metrics column `name` at the last row at or before `evaluations`."""
-    rows = [row for row in run["metrics"] if float(row["evaluations"]) <= evaluations]
-    return float(rows[-1][name]) if rows else 0.0
-
-
-def first_reaching(run, area, level=THRESHOLD):
-    """The first metrics row whose archive max reward in `area` is >= level; inf if none."""
-    for row in run["metrics"]:
-        if float(row["max_reward_archive_area_%d" % area]) >= level:
-            return float(row["evaluations"])
-    return math.inf
-
-
-def exploitation_by_area(run, shares):
-    """Each area's part of the exploitation budget (the non-exploration shares, renormalised);
-    None for a run that exploited nothing."""
-    parts = shares(run, areas(run))[1:]
-    total = sum(parts)
-    return [p / total for p in parts] if total > 0 else None
 
 
 def run_row(name, run):
@@ -82,8 +86,12 @@ def run_row(name, run):
     for a in range(n):
         row["max_reward_area_%d" % a] = s["max_reward_per_area"][a]
         row["max_reward_archive_area_%d" % a] = s["max_reward_archive_per_area"][a]
-        reached = first_reaching(run, a)
-        row["evaluations_to_%g_area_%d" % (THRESHOLD, a)] = "" if math.isinf(reached) else int(reached)
+        row["evaluations_to_%g_area_%d" % (THRESHOLD, a)] = whole_or_empty(first_reaching(run, a))
+    for a in range(n):
+        row["max_reward_archive_area_%d_at_%d" % (a, EARLY)] = reward_at(run, a, EARLY, PAPER)
+        row["released_max_reward_area_%d_at_%d" % (a, EARLY)] = reward_at(run, a, EARLY, RELEASED)
+        row["released_evaluations_to_%g_area_%d" % (THRESHOLD, a)] = whole_or_empty(
+            released_first_reaching(run, a, THRESHOLD))
     row["share_exploration"] = s["evals_exploration"] / evaluations
     for a in range(n):
         row["share_area_%d" % a] = s["evals_per_area"][a] / evaluations
@@ -94,6 +102,11 @@ def run_row(name, run):
     for key in ("wall_seconds", "evaluation_seconds", "evaluations_per_second"):
         row[key] = s[key]
     return row
+
+
+def whole_or_empty(evaluations):
+    """An evaluation count for runs.csv; empty for inf (never)."""
+    return "" if evaluations == float("inf") else int(evaluations)
 
 
 def runs_csv(rows):
@@ -110,46 +123,15 @@ def format_cell(value):
     return "%.17g" % value if isinstance(value, float) else str(value)
 
 
-def mean_sd(values):
-    if not values:
-        return "no runs"
-    finite = [v for v in values if not math.isinf(v)]
-    if not finite:
-        return "never"
-    mean = statistics.mean(finite)
-    sd = statistics.stdev(finite) if len(finite) > 1 else 0.0
-    text = "%.0f ± %.0f" % (mean, sd) if mean >= 100 else "%.3f ± %.3f" % (mean, sd)
-    return text if len(finite) == len(values) else "%s (%d of %d)" % (text, len(finite), len(values))
-
-
-def compare(a, b, direction):
-    """(test text, verdict) of the claim `a direction b`, direction 'greater', 'less' or 'similar'."""
-    if len(a) < 2 or len(b) < 2:
-        return "too few runs", "not tested"
-    if len(set(a) | set(b)) == 1:
-        return "all values equal", "holds" if direction == "similar" else "does not hold (equal)"
-    if direction == "similar":
-        p = mannwhitneyu(a, b, alternative="two-sided").pvalue
-        higher = "higher" if statistics.median(a) > statistics.median(b) else "lower"
-        return "two-sided p = %.3g" % p, "holds (no difference detected)" if p >= ALPHA else "does not hold (%s)" % higher
-    opposite = "less" if direction == "greater" else "greater"
-    p = mannwhitneyu(a, b, alternative=direction).pvalue
-    p_opposite = mannwhitneyu(a, b, alternative=opposite).pvalue
-    if p < ALPHA:
-        verdict = "holds"
-    elif p_opposite < ALPHA:
-        verdict = "opposite"
-    else:
-        verdict = "not significant"
-    return "one-sided p = %.3g" % p, verdict
-
-
 class Claims:
-    """The rows of claims.md."""
+    """The sections of claims.md, each a table of claims."""
 
     def __init__(self, runs):
         self.runs = runs
-        self.rows = []
+        self.sections = []
+
+    def section(self, title):
+        self.sections.append((title, []))
 
     def tasks(self):
         return sorted({task for task, _ in self.runs})
@@ -158,7 +140,7 @@ class Claims:
         return all((task, a) in self.runs for a in algorithms)
 
     def add(self, claim, task, measure, ours, test, verdict):
-        self.rows.append((claim, task, measure, ours, test, verdict))
+        self.sections[-1][1].append((claim, task, measure, ours, test, verdict))
 
     def comparison(self, claim, task, measure, a, b, values, direction, shown=None):
         """Claim `a direction b` on one value per run, `values(run)`; the table shows `shown(run)`
@@ -172,13 +154,18 @@ class Claims:
         self.add(claim, task, measure, "%s %s; %s %s" % (a, mean_sd(xs), b, mean_sd(ys)), test, verdict)
 
     def markdown(self):
-        lines = ["| claim (paper) | task | measure | ours (mean ± sd over seeds) | Mann-Whitney | verdict |",
-                 "|---|---|---|---|---|---|"]
-        lines += ["| " + " | ".join(row) + " |" for row in self.rows]
-        return "\n".join(lines) + "\n"
+        lines = [INTRODUCTION]
+        for title, rows in self.sections:
+            lines += ["## %s" % title, "",
+                      "| claim (paper) | task | measure | ours (mean ± sd over seeds) | Mann-Whitney | verdict |",
+                      "|---|---|---|---|---|---|"]
+            lines += ["| " + " | ".join(row) + " |" for row in rows]
+            lines.append("")
+        return "\n".join(lines)
 
 
 def coverage_claims(claims):
+    claims.section("Exploration")
     final = lambda run: run["summary"]["coverage_exploration"]  # noqa: E731 (the paper's reading)
     for task in claims.tasks():
         if claims.have(task, "serene", "ns"):
@@ -201,21 +188,22 @@ def coverage_claims(claims):
 
 
 def budget_claims(claims):
-    unrewarded = lambda run: budget_shares(run, areas(run))[0]  # noqa: E731
-    balance = lambda run: abs(unrewarded(run) - 0.5)  # noqa: E731
+    claims.section("Budget")
     for task in claims.tasks():
         if (task, "serene") not in claims.runs:
             continue
-        for other in ("ns", "nsga2", "me", "cmame", "rnd"):
-            if claims.have(task, other):
+        for other in BASELINES:
+            if not claims.have(task, other):
+                continue
+            for reading in READINGS:
+                unrewarded = lambda run, reading=reading: shares(run, reading)[0]  # noqa: E731
                 claims.comparison("SERENE splits exploration and exploitation more evenly than the baselines", task,
-                                  "unrewarded share (tested: its distance from 0.5)", "serene", other, balance,
-                                  "less", shown=unrewarded)
+                                  "%s: unrewarded share (tested: its distance from 0.5)" % reading, "serene", other,
+                                  lambda run: abs(unrewarded(run) - 0.5), "less", shown=unrewarded)
         serene = claims.runs[(task, "serene")]
-        for shares, measure in ((budget_shares, "rewarded evaluations"),
-                                (budget_shares_by_phase, "emitter evaluations by ancestor area")):
-            split = [s for s in (exploitation_by_area(run, shares) for run in serene) if s]
-            measure = "share of exploitation, %s (%d of %d runs exploited)" % (measure, len(split), len(serene))
+        for reading in READINGS:
+            split = [s for s in (exploitation_by_area(run, reading) for run in serene) if s]
+            measure = "%s: share of exploitation (%d of %d runs exploited)" % (reading, len(split), len(serene))
             if task in HARDER_AREA:
                 harder = HARDER_AREA[task]
                 easier = easier_areas(task, areas(serene[0]))[0]
@@ -231,33 +219,42 @@ def budget_claims(claims):
 
 
 def reward_claims(claims):
+    claims.section("Reward")
     for task in claims.tasks():
         if (task, "serene") not in claims.runs:
             continue
         serene = claims.runs[(task, "serene")]
         count = areas(serene[0])
         for a in easier_areas(task, count):
-            reached = [first_reaching(run, a) for run in serene]
-            early = sum(1 for r in reached if r <= EARLY)
-            claims.add("SERENE nears the maximum on the easier areas in under 10^5 evaluations", task,
-                       "evaluations to reach %g in area %d" % (THRESHOLD, a), "serene %s" % mean_sd(reached), "",
-                       "holds in %d of %d runs" % (early, len(reached)))
+            for reading in READINGS:
+                reached = [reaching(run, a, reading) for run in serene]
+                early = sum(1 for r in reached if r <= EARLY)
+                claims.add("SERENE nears the maximum on the easier areas in under 10^5 evaluations", task,
+                           "%s: evaluations to reach %g in area %d" % (reading, THRESHOLD, a),
+                           "serene %s" % mean_sd(reached), "", "holds in %d of %d runs" % (early, len(reached)))
         if task in HARDER_AREA:
             harder = HARDER_AREA[task]
             easier = easier_areas(task, count)[0]
-            xs = [first_reaching(run, harder) for run in serene]
-            ys = [first_reaching(run, easier) for run in serene]
-            test, verdict = compare(xs, ys, "greater")
-            claims.add("SERENE reaches high reward on the harder area later", task,
-                       "evaluations to reach %g" % THRESHOLD,
-                       "area %d %s; area %d %s" % (harder, mean_sd(xs), easier, mean_sd(ys)), test, verdict)
+            for reading in READINGS:
+                xs = [reaching(run, harder, reading) for run in serene]
+                ys = [reaching(run, easier, reading) for run in serene]
+                test, verdict = compare(xs, ys, "greater")
+                claims.add("SERENE reaches high reward on the harder area later", task,
+                           "%s: evaluations to reach %g" % (reading, THRESHOLD),
+                           "area %d %s; area %d %s" % (harder, mean_sd(xs), easier, mean_sd(ys)), test, verdict)
         for other, claim in (("me", "ME improves reward more slowly than SERENE"),
                              ("cmame", "CMA-ME improves reward more slowly than SERENE")):
-            if claims.have(task, other):
-                for a in range(count):
-                    claims.comparison(claim, task, "max reward area %d at %d evaluations" % (a, EARLY), "serene",
-                                      other, lambda run: value_at(run, "max_reward_archive_area_%d" % a, EARLY),
-                                      "greater")
+            if not claims.have(task, other):
+                continue
+            for a in range(count):
+                for reading in READINGS:
+                    claims.comparison(claim, task, "%s: max reward area %d at %d evaluations" % (reading, a, EARLY),
+                                      "serene", other, lambda run: reward_at(run, a, EARLY, reading), "greater")
+            for a in range(count):
+                for reading in READINGS:
+                    claims.comparison(claim, task, "%s: evaluations to reach %g in area %d (pace; never ranks last)"
+                                      % (reading, THRESHOLD, a), "serene", other,
+                                      lambda run: reaching(run, a, reading), "less")
         if claims.have(task, "ns"):
             for a in range(count):
                 claims.comparison("NS reaches high but not maximal reward", task, "final max reward area %d" % a,
@@ -278,35 +275,27 @@ def reward_claims(claims):
                        "%d of %d runs reach it" % (high, len(nsga2)))
 
 
-def variant_markdown(default, variants):
-    """Each variant against the defaults, per task and metric, over the seeds both hold."""
-    lines = ["| variant | task | algorithm | measure | default | variant | Mann-Whitney (two-sided) |",
-             "|---|---|---|---|---|---|---|"]
-    for name, (grid, runs) in sorted(variants.items()):
-        flags = " ".join(grid.get("run_arguments", []))
-        for (task, algorithm), group in sorted(runs.items()):
-            base = default.get((task, algorithm))
-            if not base:
+def spread_claims(claims):
+    """CMA-ME's spread over seeds against each other algorithm's, on the final coverage and
+    each area's final max reward."""
+    claims.section("Variability")
+    for task in claims.tasks():
+        if (task, "cmame") not in claims.runs:
+            continue
+        cmame = claims.runs[(task, "cmame")]
+        measures = [("final coverage", lambda run: run["summary"]["coverage_exploration"])]
+        measures += [("final max reward area %d" % a, lambda run, a=a: run["summary"]["max_reward_archive_per_area"][a])
+                     for a in range(areas(cmame[0]))]
+        for other in ("serene",) + BASELINES:
+            if other == "cmame" or not claims.have(task, other):
                 continue
-            measures = [("final coverage", lambda run: run["summary"]["coverage_exploration"])]
-            for a in range(areas(group[0])):
-                measures.append(("final max reward area %d" % a,
-                                 lambda run, a=a: run["summary"]["max_reward_archive_per_area"][a]))
-                measures.append(("runs rewarded in area %d" % a,
-                                 lambda run, a=a: float(run["summary"]["max_reward_per_area"][a] > 0)))
-            if algorithm == "serene":
-                for key in ("emitters", "emitters_discarded_at_bootstrap"):
-                    measures.append((key.replace("_", " "), lambda run, key=key: run["summary"]["algorithm_summary"][key]))
             for measure, value in measures:
-                xs, ys = [value(r) for r in base], [value(r) for r in group]
-                if measure.startswith("runs rewarded"):
-                    cells = ["%d of %d" % (sum(xs), len(xs)), "%d of %d" % (sum(ys), len(ys)), ""]
-                else:
-                    test = "all equal" if len(set(xs) | set(ys)) == 1 else "p = %.3g" % mannwhitneyu(
-                        xs, ys, alternative="two-sided").pvalue
-                    cells = [mean_sd(xs), mean_sd(ys), test]
-                lines.append("| " + " | ".join(["%s (`%s`)" % (name, flags), task, algorithm, measure] + cells) + " |")
-    return "\n".join(lines) + "\n"
+                xs = [value(run) for run in cmame]
+                ys = [value(run) for run in claims.runs[(task, other)]]
+                test, verdict = compare(deviations_from_median(xs), deviations_from_median(ys), "greater")
+                claims.add("CMA-ME is more variable", task,
+                           "%s (tested: absolute deviation from the median)" % measure,
+                           "cmame %s; %s %s" % (mean_sd(xs), other, mean_sd(ys)), test, verdict)
 
 
 def read_or_exit(folder, whole=False):
@@ -324,35 +313,60 @@ def read_or_exit(folder, whole=False):
     return grid, runs
 
 
+def folder_name(folder):
+    return os.path.basename(os.path.normpath(folder))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("campaign", help="campaign folder of the paper's grid")
+    parser.add_argument("campaign", nargs="?", help="campaign folder of the paper's grid")
     parser.add_argument("--variants", help="folder of campaigns: default/ and one per variant")
+    parser.add_argument("--from", dest="results", help="results folder holding the run records (run_records.py)")
     parser.add_argument("--out", required=True, help="folder for runs.csv, claims.md and variants.md")
     args = parser.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    campaigns = {os.path.basename(os.path.normpath(args.campaign)): read_or_exit(args.campaign)}
-    if args.variants:
-        for name in sorted(os.listdir(args.variants)):
-            if os.path.exists(os.path.join(args.variants, name, "campaign.json")):
-                campaigns["%s/%s" % (os.path.basename(os.path.normpath(args.variants)), name)] = read_or_exit(
-                    os.path.join(args.variants, name), whole=True)
-    rows = [run_row(name, run) for name, (_, runs) in campaigns.items() for group in runs.values() for run in group]
+    if bool(args.campaign) == bool(args.results) or (args.results and args.variants):
+        parser.error("give either CAMPAIGN [--variants FOLDER] or --from RESULTS")
+    if args.results:
+        try:
+            args.campaign, args.variants = inputs_of(args.results)
+        except RecordsError as error:
+            sys.exit("paper_claims.py: error: %s" % error)
+    grid_name = folder_name(args.campaign)
+    grid = read_or_exit(args.campaign)[1]
+    campaigns = {grid_name: grid}
+    nested = {}
+    for name in campaign_folders_in(args.campaign):
+        nested[name] = read_or_exit(os.path.join(args.campaign, name))
+        campaigns["%s/%s" % (grid_name, name)] = nested[name][1]
+    variants = {}
+    for name in campaign_folders_in(args.variants) if args.variants else []:
+        variants[name] = read_or_exit(os.path.join(args.variants, name), whole=True)
+        campaigns["%s/%s" % (folder_name(args.variants), name)] = variants[name][1]
+    rows = [run_row(name, run) for name, runs in campaigns.items() for group in runs.values() for run in group]
     if not rows:
         sys.exit("paper_claims.py: error: no complete run in %s" % args.campaign)
+    os.makedirs(args.out, exist_ok=True)
     written = [os.path.join(args.out, "runs.csv")]
     write_atomically(written[-1], runs_csv(rows))
-    claims = Claims(campaigns[os.path.basename(os.path.normpath(args.campaign))][1])
+    claims = Claims(grid)
     coverage_claims(claims)
     budget_claims(claims)
     reward_claims(claims)
+    spread_claims(claims)
+    beyond = comparison_markdown(
+        ("campaign", grid_name, "that campaign"),
+        [("%s/%s (`%s`)" % (grid_name, name, " ".join(recorded.get("run_arguments", []))), grid, runs)
+         for name, (recorded, runs) in sorted(nested.items())], every_measure) if nested else (
+        "No campaign is kept in the grid's folder.\n")
     written.append(os.path.join(args.out, "claims.md"))
-    write_atomically(written[-1], claims.markdown())
+    write_atomically(written[-1], claims.markdown() + BEYOND + beyond)
     if args.variants:
-        variants = {name.split("/", 1)[1]: value for name, value in campaigns.items() if "/" in name}
         default = variants.pop("default", (None, {}))[1]
         written.append(os.path.join(args.out, "variants.md"))
-        write_atomically(written[-1], variant_markdown(default, variants))
+        write_atomically(written[-1], comparison_markdown(
+            ("variant", "default", "variant"),
+            [("%s (`%s`)" % (name, " ".join(recorded.get("run_arguments", []))), default, runs)
+             for name, (recorded, runs) in sorted(variants.items())], variant_measures))
     for path in written:
         print(path)
 
