@@ -317,6 +317,22 @@ def folder_name(folder):
     return os.path.basename(os.path.normpath(folder))
 
 
+def labelled(name, recorded):
+    """A campaign's name in the comparison tables, with the flags it adds to every run."""
+    flags = " ".join(recorded.get("run_arguments", []))
+    return "%s (`%s`)" % (name, flags) if flags else name
+
+
+def beyond_markdown(grid_name, grid, nested):
+    """claims.md's last section: the grid against each campaign nested in its folder."""
+    if not nested:
+        return BEYOND + "No campaign is kept in the grid's folder.\n"
+    return BEYOND + comparison_markdown(
+        ("campaign", grid_name, "that campaign"),
+        [(labelled("%s/%s" % (grid_name, name), recorded), grid, runs)
+         for name, (recorded, runs) in sorted(nested.items())], every_measure)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("campaign", nargs="?", help="campaign folder of the paper's grid")
@@ -353,20 +369,15 @@ def main():
     budget_claims(claims)
     reward_claims(claims)
     spread_claims(claims)
-    beyond = comparison_markdown(
-        ("campaign", grid_name, "that campaign"),
-        [("%s/%s (`%s`)" % (grid_name, name, " ".join(recorded.get("run_arguments", []))), grid, runs)
-         for name, (recorded, runs) in sorted(nested.items())], every_measure) if nested else (
-        "No campaign is kept in the grid's folder.\n")
     written.append(os.path.join(args.out, "claims.md"))
-    write_atomically(written[-1], claims.markdown() + BEYOND + beyond)
+    write_atomically(written[-1], claims.markdown() + beyond_markdown(grid_name, grid, nested))
     if args.variants:
         default = variants.pop("default", (None, {}))[1]
         written.append(os.path.join(args.out, "variants.md"))
         write_atomically(written[-1], comparison_markdown(
             ("variant", "default", "variant"),
-            [("%s (`%s`)" % (name, " ".join(recorded.get("run_arguments", []))), default, runs)
-             for name, (recorded, runs) in sorted(variants.items())], variant_measures))
+            [(labelled(name, recorded), default, runs) for name, (recorded, runs) in sorted(variants.items())],
+            variant_measures))
     for path in written:
         print(path)
 

@@ -1,4 +1,4 @@
-// scripts/plot_campaign.py on a tiny campaign: the four figures (PNG and PDF)
+// scripts/plot_campaign.py on a tiny campaign: the five figures (PNG and PDF)
 // and the summary table, whose numbers are the mean ± std of the runs'
 // summary.json. Skipped without Debian's python3-matplotlib.
 #include <gtest/gtest.h>
@@ -43,7 +43,7 @@ TEST_F(CampaignPlot, TinyCampaignGetsItsFiguresAndSummary) {
 
   const Result plotted = run(std::string(SERENE_SCRIPTS_DIR) + "/plot_campaign.py " + campaign.string());
   ASSERT_EQ(plotted.exit_code, 0) << plotted.err;
-  for (const char* figure : {"coverage", "max_reward", "budget_split", "archives"}) {
+  for (const char* figure : {"coverage", "max_reward", "max_reward_released", "budget_split", "archives"}) {
     const fs::path png = campaign / "figures" / (std::string(figure) + ".png");
     const fs::path pdf = campaign / "figures" / (std::string(figure) + ".pdf");
     EXPECT_EQ(slurp(png).substr(0, 8), "\x89PNG\r\n\x1a\n") << png;
