@@ -70,13 +70,13 @@ def reward_records(archives):
     evaluated: [{"area", "evaluation", "reward"}]. From these the maximum reward of the final
     archives over the policies evaluated by any point is read, as the released analysis read
     it, without the archives."""
-    rewarded = sorted((int(row["evaluation"]), -float(row["reward"]), int(row["area"]))
+    rewarded = sorted((int(row["evaluation"]), int(row["area"]), float(row["reward"]))
                       for rows in archives.values() for row in rows if int(row["area"]) >= 0)
     best, records = {}, []
-    for evaluation, negative_reward, area in rewarded:
-        if -negative_reward > best.get(area, -math.inf):
-            best[area] = -negative_reward
-            records.append({"area": area, "evaluation": evaluation, "reward": -negative_reward})
+    for evaluation, area, reward in rewarded:
+        if reward > best.get(area, -math.inf):
+            best[area] = reward
+            records.append({"area": area, "evaluation": evaluation, "reward": reward})
     return records
 
 
