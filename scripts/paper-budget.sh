@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The paper's experiment at its budget (docs/results/paper_budget/README.md):
-# the 100 000-evaluation runs of the rule variants beside the defaults, then
-# Curling, the arm and HardMaze at 500 000 evaluations, all six algorithms,
-# seeds SEEDS (1-15), and SERENE with --emitter-sigma-scale distance beside
-# them. Resumable: run it again to continue, complete runs are skipped. On a
+# the 100 000-evaluation runs of the rule variants beside the defaults (seeds
+# 1-5), then Curling, the arm and HardMaze at 500 000 evaluations, all six
+# algorithms, seeds SEEDS (1-15), and SERENE with --emitter-sigma-scale
+# distance beside them. Resumable: run it again to continue, complete runs are skipped. On a
 # machine without the campaign folders, the runs whose records are committed
 # are restored first, so that they are not run again. Then the run records, the
 # tables and the claims (rebuilt from the records) and the figures into
@@ -13,17 +13,19 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 campaign="$root/build/apps/campaign/serene_campaign"
 out=${OUT:-$root/runs/campaigns}
 results="$root/docs/results/paper_budget"
-grid="--tasks curling,redarm,hardmaze --seeds ${SEEDS:-1-15}"
+tasks="--tasks curling,redarm,hardmaze"
+five="$tasks --seeds 1-5"
+grid="$tasks --seeds ${SEEDS:-1-15}"
 variants="$out/variants_100k"
 if [[ ! -e $out/paper_budget && -e $results/inputs ]]; then
   /usr/bin/python3 "$root/scripts/run_records.py" restore "$results" --into "$out"
 fi
-"$campaign" $grid --algos serene,cmame --budget 100000 --out "$variants/default"
-"$campaign" $grid --algos cmame --budget 100000 --out "$variants/cmame_released" -- --cmame-ranking released
-"$campaign" $grid --algos cmame --budget 100000 --out "$variants/cmame_entered_first" -- --cmame-ranking entered-first
-"$campaign" $grid --algos serene --budget 100000 --out "$variants/serene_sigma_at_bootstrap" -- --emitter-sigma-at bootstrap
-"$campaign" $grid --algos serene --budget 100000 --out "$variants/serene_bootstrap_released" -- --bootstrap-rule released
-"$campaign" $grid --algos serene --budget 100000 --out "$variants/parallel_emitters_4" -- --parallel-emitters 4
+"$campaign" $five --algos serene,cmame --budget 100000 --out "$variants/default"
+"$campaign" $five --algos cmame --budget 100000 --out "$variants/cmame_released" -- --cmame-ranking released
+"$campaign" $five --algos cmame --budget 100000 --out "$variants/cmame_entered_first" -- --cmame-ranking entered-first
+"$campaign" $five --algos serene --budget 100000 --out "$variants/serene_sigma_at_bootstrap" -- --emitter-sigma-at bootstrap
+"$campaign" $five --algos serene --budget 100000 --out "$variants/serene_bootstrap_released" -- --bootstrap-rule released
+"$campaign" $five --algos serene --budget 100000 --out "$variants/parallel_emitters_4" -- --parallel-emitters 4
 # --extend: the 5-seed grid of before grows to SEEDS in place.
 "$campaign" $grid --algos serene,ns,nsga2,me,cmame,rnd --extend --budget 500000 --checkpoint-every 50000 \
   --out "$out/paper_budget"
