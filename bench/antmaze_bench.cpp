@@ -1,7 +1,10 @@
-// Ant-maze throughput: the batched evaluator against a bare loop of mj_step
-// that replays the same controls, on the shipped model (the difference is
-// what the batching, the observations and the controller cost) or on the
-// original's geometry, every wall a box (what the border planes gain).
+// Ant-maze throughput: the batched evaluator, on MuJoCo or on the SoA
+// backend, against a bare loop of mj_step that replays the same controls, on
+// the shipped model (the difference is what the batching, the observations
+// and the controller cost) or on the original's geometry, every wall a box
+// (what the border planes gain; the SoA backend's speed goal is taken
+// against it). And the physics alone, a fixed number of control steps, for
+// callgrind's instruction counts (bench/README.md, "Ant maze").
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -14,6 +17,7 @@
 #include "engine/parallel.hpp"
 #include "engine/random.hpp"
 #include "tasks/antmaze/antmaze_evaluator.hpp"
+#include "tasks/antmaze/soa_ant_batch.hpp"
 
 namespace serene::antmaze {
 namespace {
@@ -109,16 +113,18 @@ double cpu_seconds_of(const std::function<void()>& work) {
 }
 
 // Arguments: batch size, threads, the bare loop's model (0: the shipped one,
-// 1: the original's box walls). Each iteration runs the batch through the
-// evaluator, then the same episodes through the bare loop, so that both see
-// the same machine load; batched/bare is the evaluator's share of the bare
-// loop's speed (1 = no overhead).
+// 1: the original's box walls), the evaluator's backend (0: MuJoCo, 1: SoA).
+// Each iteration runs the batch through the evaluator, then the same
+// episodes through the bare loop, so that both see the same machine load;
+// batched/bare is the evaluator's speed over the bare loop's (on MuJoCo, 1 =
+// no overhead).
 void BM_AntmazeEpisodesVsBareMjStep(benchmark::State& state) {
   const GenomeMatrix genomes = random_genomes(state.range(0));
   AntmazeSettings settings;
   settings.episode_steps = kBenchSteps;
   settings.threads = static_cast<int>(state.range(1));
   settings.seed = kSeed;
+  settings.backend = state.range(3) == 1 ? Backend::soa : Backend::mujoco;
   AntmazeEvaluator evaluator(shipped_model(), settings);
   const mjModel* bare_model = (state.range(2) == 0 ? shipped_model() : box_walls_model())->compiled();
   BareMjStepLoop bare(bare_model, genomes, settings.threads);
@@ -129,8 +135,9 @@ void BM_AntmazeEpisodesVsBareMjStep(benchmark::State& state) {
     batched_seconds += cpu_seconds_of([&] { evaluator.evaluate(genomes, out); });
     bare_seconds += cpu_seconds_of([&] { bare_x = bare.run(); });
   }
-  // No ant reaches a wall in 300 steps, so both models give the same doubles.
-  for (std::size_t i = 0; i < genomes.rows(); ++i)
+  // No ant reaches a wall in 300 steps, so on MuJoCo both models give the
+  // same doubles (the SoA backend's episodes part from MuJoCo's by chaos).
+  for (std::size_t i = 0; settings.backend == Backend::mujoco && i < genomes.rows(); ++i)
     if (out.final_state[2 * i] != bare_x[i]) state.SkipWithError("the bare loop did not replay the episodes");
   const double control_steps = static_cast<double>(state.iterations() * genomes.rows() * kBenchSteps);
   // Rates per CPU second.
@@ -140,12 +147,58 @@ void BM_AntmazeEpisodesVsBareMjStep(benchmark::State& state) {
   state.counters["evaluations/s"] = control_steps / kEpisodeSteps / batched_seconds;  // of 3000 steps
 }
 BENCHMARK(BM_AntmazeEpisodesVsBareMjStep)
-    ->ArgNames({"batch", "threads", "bare_on_boxes"})
-    ->Args({4, 1, 0})
-    ->Args({4, 2, 0})
-    ->Args({4, 1, 1})
-    ->Args({4, 2, 1})
+    ->ArgNames({"batch", "threads", "bare_on_boxes", "soa"})
+    ->Args({4, 1, 0, 0})
+    ->Args({4, 2, 0, 0})
+    ->Args({4, 1, 1, 0})
+    ->Args({4, 2, 1, 0})
+    ->Args({8, 1, 1, 1})
+    ->Args({8, 2, 1, 1})
     ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The physics alone for callgrind: 300 control steps (1 500 physics steps)
+// of one ant under recorded controls, on the SoA backend or by mj_step on the
+// original's box walls, `episodes` times in one iteration: the instruction
+// counts of the runs with 2 and 1 episodes differ by what 1 500 physics
+// steps cost, the set-up cancelling out.
+void BM_AntmazePhysicsAlone(benchmark::State& state) {
+  const GenomeMatrix genomes = random_genomes(1);
+  const ResetNoise noise = draw_reset_noise(kSeed);
+  const std::vector<double> controls = recorded_controls(genomes, noise)[0];
+  const bool soa_backend = state.range(0) == 1;
+  auto soa_model = std::make_shared<const soa::SoaAntModel>(*shipped_model()->compiled());
+  soa::SoaAntBatch ant(soa_model, 1, &noise, kFrameSkip);
+  const mjModel* boxes = box_walls_model()->compiled();
+  mjData* d = mj_makeData(boxes);
+  const auto soa_episode = [&] {
+    const double* ctrl = controls.data();
+    ant.reset();
+    for (int step = 0; step < kBenchSteps; ++step, ctrl += kMotors) ant.step(0, ctrl);
+    benchmark::DoNotOptimize(ant.torso_x(0));
+  };
+  const auto mujoco_episode = [&] {
+    const double* ctrl = controls.data();
+    mj_resetData(boxes, d);
+    for (int q = 0; q < kPositions; ++q) d->qpos[q] += noise.qpos[q];
+    for (int v = 0; v < kVelocities; ++v) d->qvel[v] += noise.qvel[v];
+    mj_forward(boxes, d);
+    for (int step = 0; step < kBenchSteps; ++step, ctrl += kMotors) {
+      for (int a = 0; a < kMotors; ++a) d->ctrl[a] = ctrl[a];
+      for (int k = 0; k < kFrameSkip; ++k) mj_step(boxes, d);
+    }
+    benchmark::DoNotOptimize(d->qpos[0]);
+  };
+  for (auto _ : state)
+    for (int episode = 0; episode < state.range(1); ++episode) soa_backend ? soa_episode() : mujoco_episode();
+  mj_deleteData(d);
+  state.counters["physics_steps/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * state.range(1)) * kBenchSteps * kFrameSkip, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_AntmazePhysicsAlone)
+    ->ArgNames({"soa", "episodes"})
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 // One forward pass of the 29-10-10-10-8 network: once per control step.

@@ -115,12 +115,13 @@ void compute_pose(const SoaAntModel& model, double* qpos, AntPose& pose) {
       pos = add(pose.xpos[body.parent], rotate(pose.xrot[body.parent], body.pos));
       quat = multiply(pose.xquat[body.parent], body.quat);
       if (body.dof >= 0) {
-        const Vec3 offset = rotate(to_matrix(quat), body.anchor);
+        // The rotation about the anchor moves the body's origin unless the anchor is at it.
+        const bool off_origin = body.anchor != Vec3{0, 0, 0};
+        const Vec3 offset = off_origin ? rotate(to_matrix(quat), body.anchor) : Vec3{0, 0, 0};
         pose.hinge_anchor[b] = add(pos, offset);
         const int q = body.qpos;
         quat = multiply(quat, axis_angle(body.axis, qpos[q] - model.qpos0[q]));
-        // The rotation about the anchor moves the body's origin unless the anchor is at it.
-        if (body.anchor != Vec3{0, 0, 0}) pos = add(pos, sub(offset, rotate(to_matrix(quat), body.anchor)));
+        if (off_origin) pos = add(pos, sub(offset, rotate(to_matrix(quat), body.anchor)));
       }
     }
     normalize(quat);
@@ -257,14 +258,27 @@ void tree_factor(const AntTree& tree, DofMatrix& a) {
       const double ratio = row_k[i] * inverse_pivot;
       row_i[i] -= ratio * row_k[i];
       for (int q = p + 1; q < up.hinge_count; ++q) row_i[up.hinges[q]] -= ratio * row_k[up.hinges[q]];
-      for (int j = 0; j < up.torso; ++j) row_i[j] -= ratio * row_k[j];
+      for_torso(up.torso, [&](int j) { row_i[j] -= ratio * row_k[j]; });
       row_k[i] = ratio;
     }
-    for (int i = up.torso - 1; i >= 0; --i) {
+    const auto eliminate = [&](int i, auto lower) {
       double* row_i = &a[i * kDofs];
       const double ratio = row_k[i] * inverse_pivot;
-      for (int j = 0; j <= i; ++j) row_i[j] -= ratio * row_k[j];
+      lower([&](int j) { row_i[j] -= ratio * row_k[j]; });
       row_k[i] = ratio;
+    };
+    if (up.torso == 6) {  // every hinge's: unrolled whole
+#pragma GCC unroll 6
+      for (int i = 5; i >= 0; --i)
+        eliminate(i, [i](const auto& f) {
+#pragma GCC unroll 6
+          for (int j = 0; j <= i; ++j) f(j);
+        });
+    } else {
+      for (int i = up.torso - 1; i >= 0; --i)
+        eliminate(i, [i](const auto& f) {
+          for (int j = 0; j <= i; ++j) f(j);
+        });
     }
   }
 }
@@ -276,7 +290,7 @@ void tree_solve(const AntTree& tree, const DofMatrix& f, const double* b, double
     const DofPath& up = tree.above[k];
     const double xk = x[k];
     for (int p = 0; p < up.hinge_count; ++p) x[up.hinges[p]] -= row_k[up.hinges[p]] * xk;
-    for (int j = 0; j < up.torso; ++j) x[j] -= row_k[j] * xk;
+    for_torso(up.torso, [&](int j) { x[j] -= row_k[j] * xk; });
   }
   for (int k = 0; k < kDofs; ++k) x[k] /= f[k * kDofs + k];
   for (int k = 0; k < kDofs; ++k) {  // x = L^-1 x
@@ -284,7 +298,7 @@ void tree_solve(const AntTree& tree, const DofMatrix& f, const double* b, double
     const DofPath& up = tree.above[k];
     double sum = x[k];
     for (int p = 0; p < up.hinge_count; ++p) sum -= row_k[up.hinges[p]] * x[up.hinges[p]];
-    for (int j = 0; j < up.torso; ++j) sum -= row_k[j] * x[j];
+    for_torso(up.torso, [&](int j) { sum -= row_k[j] * x[j]; });
     x[k] = sum;
   }
 }
@@ -301,10 +315,10 @@ void tree_multiply(const AntTree& tree, const DofMatrix& a, const double* x, dou
       sum += row_k[i] * x[i];
       result[i] += row_k[i] * xk;
     }
-    for (int j = 0; j < up.torso; ++j) {
+    for_torso(up.torso, [&](int j) {
       sum += row_k[j] * x[j];
       result[j] += row_k[j] * xk;
-    }
+    });
     result[k] += sum;
   }
 }

@@ -28,6 +28,18 @@ struct DofPath {
   int torso = 0;
 };
 
+// f(j) for the torso dofs j = 0 .. torso - 1 of a path: unrolled for the
+// whole torso, as every hinge's path has it.
+template <class F>
+inline void for_torso(int torso, const F& f) {
+  if (torso == 6) {
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) f(j);
+  } else {
+    for (int j = 0; j < torso; ++j) f(j);
+  }
+}
+
 // What the tree tells of itself once.
 struct AntTree {
   explicit AntTree(const SoaAntModel& model);

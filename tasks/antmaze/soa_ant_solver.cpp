@@ -16,7 +16,7 @@ constexpr int kMaxNewtonIterations = 100;  // MuJoCo's default; a few suffice
 double path_dot(const DofPath& path, const double* row, const double* v) {
   double sum = 0;
   for (int p = 0; p < path.hinge_count; ++p) sum += row[path.hinges[p]] * v[path.hinges[p]];
-  for (int j = 0; j < path.torso; ++j) sum += row[j] * v[j];
+  for_torso(path.torso, [&](int j) { sum += row[j] * v[j]; });
   return sum;
 }
 
@@ -69,35 +69,44 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
               regularisation(imp, limit.invweight));
     }
   }
-  double point[3 * kDofs], frame_rows[3][kDofs];
+  double point[3 * kDofs], frame_rows[3][kDofs] = {};
+  std::fill(row, row + kDofs, 0.0);
   for (const Contact& contact : contacts) {
     const ContactPair& pair = model.pairs[contact.pair];
     const int body = model.ant_geoms[pair.ant_geom].body;
     const DofPath& dofs = tree.moving[body];
     point_jacobian(tree, smooth, body, contact.pos, point);
     // Rows of frame (J_geom2 - J_geom1): the world does not move.
+    // Only the path's entries: the others are 0 in every row (point's, row's and frame_rows' stay so).
     const double sign = pair.ant_first ? -1 : 1;
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < kDofs; ++k)
+    const auto on_path = [&](const auto& f) {
+      for (int p = 0; p < dofs.hinge_count; ++p) f(dofs.hinges[p]);
+      for_torso(dofs.torso, f);
+    };
+    on_path([&](int k) {
+      for (int r = 0; r < 3; ++r)
         frame_rows[r][k] = sign * (contact.frame[r][0] * point[k] + contact.frame[r][1] * point[kDofs + k] +
                                    contact.frame[r][2] * point[2 * kDofs + k]);
+    });
     const double margin = pair.margin - pair.gap;
     const double imp = impedance(pair.softness, contact.dist, margin);
     const double translation = model.ant_geoms[pair.ant_geom].invweight_translation;
     if (pair.condim == 1) {
       add_row(rows, frame_rows[0], dofs, qvel, pair.softness, imp, contact.dist, margin,
               regularisation(imp, translation));
-      continue;
+    } else {
+      // Pyramid edges n +- mu_k t_k, all with MuJoCo's common R: 2 mu^2 R_0,
+      // mu = friction_0 / sqrt(impratio), R_0 the first edge's.
+      const double first = regularisation(imp, translation * (1 + pair.friction[0] * pair.friction[0]));
+      const double mu2 = pair.friction[0] * pair.friction[0] / model.impratio;
+      for (int k = 0; k < 2; ++k)
+        for (double direction : {1.0, -1.0}) {
+          on_path([&](int j) { row[j] = frame_rows[0][j] + direction * pair.friction[k] * frame_rows[1 + k][j]; });
+          add_row(rows, row, dofs, qvel, pair.softness, imp, contact.dist, margin, 2 * mu2 * first);
+          on_path([&](int j) { row[j] = 0; });
+        }
     }
-    // Pyramid edges n +- mu_k t_k, all with MuJoCo's common R: 2 mu^2 R_0,
-    // mu = friction_0 / sqrt(impratio), R_0 the first edge's.
-    const double first = regularisation(imp, translation * (1 + pair.friction[0] * pair.friction[0]));
-    const double mu2 = pair.friction[0] * pair.friction[0] / model.impratio;
-    for (int k = 0; k < 2; ++k)
-      for (double direction : {1.0, -1.0}) {
-        for (int j = 0; j < kDofs; ++j) row[j] = frame_rows[0][j] + direction * pair.friction[k] * frame_rows[1 + k][j];
-        add_row(rows, row, dofs, qvel, pair.softness, imp, contact.dist, margin, 2 * mu2 * first);
-      }
+    on_path([&](int j) { frame_rows[0][j] = frame_rows[1][j] = frame_rows[2][j] = 0; });
   }
 }
 
@@ -138,7 +147,7 @@ int solve_constraints(const AntTree& tree, const AntSmooth& smooth, const Constr
         const double wa = w * j[a];
         gradient[a] += wjar * j[a];
         for (int q = p; q < path.hinge_count; ++q) h[path.hinges[q]] += wa * j[path.hinges[q]];
-        for (int b = 0; b < path.torso; ++b) h[b] += wa * j[b];
+        for_torso(path.torso, [&](int b) { h[b] += wa * j[b]; });
       }
       for (int a = 0; a < path.torso; ++a) {
         double* h = &hessian[a * kDofs];
