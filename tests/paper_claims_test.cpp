@@ -99,7 +99,7 @@ struct HandRun {
   long exploration = 0; // SERENE: its NS phase (the rest are emitter evaluations in area 0)
   // Per area: (evaluations from which the returned archives hold the reward, reward).
   std::vector<std::vector<std::pair<long, double>>> archive_reward{{}, {}};
-  std::vector<std::tuple<int, long, double>> final_archive;  // (area, evaluation index, reward)
+  std::vector<std::tuple<int, long, double>> final_archive{};  // (area, evaluation index, reward)
 };
 
 constexpr long kBudget = 200000;
