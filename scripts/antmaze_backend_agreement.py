@@ -119,6 +119,12 @@ def outcomes(args):
         test = stats.wilcoxon(results["soa"][axis], same[axis])
         lines.append("- final %s: median SoA - MuJoCo %.4f, Wilcoxon signed-rank p = %.3f; %d of %d genomes end within "
                      "0.01 of each other" % (axis, np.median(shift), test.pvalue, np.sum(np.abs(shift) < 0.01), len(shift)))
+    lines.append("")
+    lines.append("For scale, the two genome sets both on MuJoCo (what the sets alone make of the first test):")
+    lines.append("")
+    for axis in ("x", "y"):
+        test = stats.ks_2samp(same[axis], results["mujoco"][axis])
+        lines.append("- final %s: Kolmogorov-Smirnov D = %.4f, p = %.3f" % (axis, test.statistic, test.pvalue))
     write(args.out, "outcomes", lines)
 
 
