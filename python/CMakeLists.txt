@@ -35,10 +35,13 @@ function(serene_position_independent target)
 endfunction()
 serene_position_independent(serene_campaign_lib)
 
-file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serene/*)
+# The package's files and its assets (links to the shipped maze and ant models in
+# the source tree, copied as files: serene/_assets.py).
+file(GLOB package_files LIST_DIRECTORIES false CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serene/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/serene/assets/*)
 set(copied_package_files)
 foreach(source IN LISTS package_files)
-  get_filename_component(file_name "${source}" NAME)
+  file(RELATIVE_PATH file_name "${CMAKE_CURRENT_SOURCE_DIR}/serene" "${source}")
   set(copy "${CMAKE_CURRENT_BINARY_DIR}/serene/${file_name}")
   add_custom_command(OUTPUT "${copy}" COMMAND ${CMAKE_COMMAND} -E copy_if_different "${source}" "${copy}"
                      DEPENDS "${source}")

@@ -26,7 +26,6 @@ Four parts, each printing its Markdown table and writing it to OUT/<part>.md:
 import argparse
 import csv
 import glob
-import json
 import os
 import subprocess
 import sys
@@ -35,7 +34,9 @@ import tempfile
 import numpy as np
 from scipy import stats
 
+import serene_checkout  # noqa: F401 (before serene: the checkout's package)
 from antmaze_agreement import GENOME_SIZE, GRID, coverage, energy_permutation_p
+from serene.results import load_run, read_json
 
 BACKENDS = ("soa", "mujoco")
 TRAJECTORY_STEPS = (1, 2, 3, 5, 10, 20, 50, 100, 200, 300)
@@ -126,9 +127,7 @@ def campaign_runs(folder):
     """summary.json of every complete run of a campaign folder, by seed."""
     runs = {}
     for path in sorted(glob.glob(os.path.join(folder, "antmaze", "*", "seed_*", "summary.json"))):
-        with open(path) as f:
-            summary = json.load(f)
-        runs[int(os.path.basename(os.path.dirname(path))[len("seed_"):])] = summary
+        runs[int(os.path.basename(os.path.dirname(path))[len("seed_"):])] = read_json(path)
     return runs
 
 
@@ -157,15 +156,13 @@ def search(args):
 
 def archive_policies(run_folder):
     """Every policy of a run's archive files: genes, BD, reward, area."""
-    genomes, bd, reward, area = [], [], [], []
-    for path in sorted(glob.glob(os.path.join(run_folder, "*_archive.csv"))):
-        with open(path) as f:
-            for row in csv.DictReader(f):
-                genomes.append([float(row["g%d" % g]) for g in range(GENOME_SIZE)])
-                bd.append((float(row["bd_x"]), float(row["bd_y"])))
-                reward.append(float(row["reward"]))
-                area.append(int(float(row["area"])))
-    return np.array(genomes), np.array(bd), np.array(reward), np.array(area)
+    archives = list(load_run(run_folder, frames=False).archives.values())
+
+    def joined(name):
+        return np.concatenate([np.asarray(archive[name], dtype=float) for archive in archives] or [np.zeros(0)])
+
+    genomes = np.column_stack([joined("g%d" % g) for g in range(GENOME_SIZE)])
+    return genomes, np.column_stack([joined("bd_x"), joined("bd_y")]), joined("reward"), joined("area").astype(int)
 
 
 def transfer(args):

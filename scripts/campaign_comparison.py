@@ -12,15 +12,15 @@ from run_readings import EARLY, READINGS, THRESHOLD, areas, reaching, reward_at,
 
 def variant_measures(runs):
     """The measures of variants.md."""
-    measures = [("final coverage", lambda run: run["summary"]["coverage_exploration"], False)]
+    measures = [("final coverage", lambda run: run.summary["coverage_exploration"], False)]
     for a in range(areas(runs[0])):
         measures.append(("final max reward area %d" % a,
-                         lambda run, a=a: run["summary"]["max_reward_archive_per_area"][a], False))
+                         lambda run, a=a: run.summary["max_reward_archive_per_area"][a], False))
         measures.append(("runs rewarded in area %d" % a,
-                         lambda run, a=a: float(run["summary"]["max_reward_per_area"][a] > 0), True))
-    if runs[0]["summary"]["algorithm"] == "serene":
+                         lambda run, a=a: float(run.summary["max_reward_per_area"][a] > 0), True))
+    if runs[0].summary["algorithm"] == "serene":
         for key in ("emitters", "emitters_discarded_at_bootstrap"):
-            measures.append((key.replace("_", " "), lambda run, key=key: run["summary"]["algorithm_summary"][key],
+            measures.append((key.replace("_", " "), lambda run, key=key: run.summary["algorithm_summary"][key],
                              False))
     return measures
 
@@ -28,17 +28,17 @@ def variant_measures(runs):
 def every_measure(runs):
     """Every final metric of the runs, both readings where they differ: the measures of
     "Beyond the paper"."""
-    summary = lambda name: lambda run: run["summary"][name]  # noqa: E731
+    summary = lambda name: lambda run: run.summary[name]  # noqa: E731
     measures = [("final coverage", summary("coverage_exploration"), False),
                 ("final coverage, every evaluation", summary("coverage"), False),
                 ("uniformity", summary("uniformity"), False)]
     count = areas(runs[0])
     for a in range(count):
         measures += [
-            ("final max reward area %d" % a, lambda run, a=a: run["summary"]["max_reward_archive_per_area"][a], False),
+            ("final max reward area %d" % a, lambda run, a=a: run.summary["max_reward_archive_per_area"][a], False),
             ("final max reward area %d, every evaluation" % a,
-             lambda run, a=a: run["summary"]["max_reward_per_area"][a], False),
-            ("runs rewarded in area %d" % a, lambda run, a=a: float(run["summary"]["max_reward_per_area"][a] > 0),
+             lambda run, a=a: run.summary["max_reward_per_area"][a], False),
+            ("runs rewarded in area %d" % a, lambda run, a=a: float(run.summary["max_reward_per_area"][a] > 0),
              True)]
         for reading in READINGS:
             measures += [
@@ -51,8 +51,8 @@ def every_measure(runs):
         for a in range(count):
             measures.append(("%s: share of area %d" % (reading, a),
                              lambda run, a=a, reading=reading: shares(run, reading)[1 + a], False))
-    for key in sorted(runs[0]["summary"].get("algorithm_summary", {})):
-        measures.append((key.replace("_", " "), lambda run, key=key: run["summary"]["algorithm_summary"][key], False))
+    for key in sorted(runs[0].summary.get("algorithm_summary", {})):
+        measures.append((key.replace("_", " "), lambda run, key=key: run.summary["algorithm_summary"][key], False))
     return measures
 
 

@@ -25,7 +25,9 @@ from rank_tests import compare, deviations_from_median, mean_sd
 from run_readings import (EARLY, PAPER, READINGS, RELEASED, THRESHOLD, areas, exploitation_by_area, first_reaching,
                           reaching, reward_at, shares)
 from run_records import RecordsError, inputs_of
-from serene_results import campaign_folders_in, read_campaign, released_first_reaching, write_atomically
+import serene_checkout  # noqa: F401 (before serene: the checkout's package)
+from atomic_write import write_atomically
+from serene.results import campaign_folders_in, load_campaign, released_first_reaching
 
 # The harder reward area of each two-area task (docs/spec.md §2): HardMaze's area 0
 # is the far end of the maze, Curling's area 1 has half the radius of area 0. The
@@ -72,12 +74,12 @@ def easier_areas(task, count):
 
 
 def run_row(name, run):
-    s = run["summary"]
+    s = run.summary
     n = areas(run)
     evaluations = s["evaluations"]
     row = {
         "campaign": name, "task": s["task"], "algorithm": s["algorithm"], "seed": s["seed"],
-        "budget": run["config"]["budget"], "coverage": s["coverage"],
+        "budget": run.config["budget"], "coverage": s["coverage"],
         "coverage_exploration": s["coverage_exploration"], "uniformity": s["uniformity"],
     }
     for archive, figures in sorted(s["archives"].items()):
@@ -166,7 +168,7 @@ class Claims:
 
 def coverage_claims(claims):
     claims.section("Exploration")
-    final = lambda run: run["summary"]["coverage_exploration"]  # noqa: E731 (the paper's reading)
+    final = lambda run: run.summary["coverage_exploration"]  # noqa: E731 (the paper's reading)
     for task in claims.tasks():
         if claims.have(task, "serene", "ns"):
             claims.comparison("SERENE explores about as well as NS", task, "final coverage", "serene", "ns", final,
@@ -258,18 +260,18 @@ def reward_claims(claims):
         if claims.have(task, "ns"):
             for a in range(count):
                 claims.comparison("NS reaches high but not maximal reward", task, "final max reward area %d" % a,
-                                  "serene", "ns", lambda run: run["summary"]["max_reward_archive_per_area"][a],
+                                  "serene", "ns", lambda run: run.summary["max_reward_archive_per_area"][a],
                                   "greater")
     for task in claims.tasks():
         if not claims.have(task, "nsga2"):
             continue
         nsga2 = claims.runs[(task, "nsga2")]
-        found = sum(1 for run in nsga2 if max(run["summary"]["max_reward_per_area"]) > 0)
+        found = sum(1 for run in nsga2 if max(run.summary["max_reward_per_area"]) > 0)
         claims.add("NSGA-II always finds at least one area", task, "runs rewarded in some area", "", "",
                    "holds in %d of %d runs" % (found, len(nsga2)))
         if task in HARDER_AREA:
             harder = HARDER_AREA[task]
-            high = sum(1 for run in nsga2 if run["summary"]["max_reward_archive_per_area"][harder] >= THRESHOLD)
+            high = sum(1 for run in nsga2 if run.summary["max_reward_archive_per_area"][harder] >= THRESHOLD)
             claims.add("NSGA-II seldom exploits the harder area", task,
                        "runs reaching %g in area %d" % (THRESHOLD, harder), "", "",
                        "%d of %d runs reach it" % (high, len(nsga2)))
@@ -283,8 +285,8 @@ def spread_claims(claims):
         if (task, "cmame") not in claims.runs:
             continue
         cmame = claims.runs[(task, "cmame")]
-        measures = [("final coverage", lambda run: run["summary"]["coverage_exploration"])]
-        measures += [("final max reward area %d" % a, lambda run, a=a: run["summary"]["max_reward_archive_per_area"][a])
+        measures = [("final coverage", lambda run: run.summary["coverage_exploration"])]
+        measures += [("final max reward area %d" % a, lambda run, a=a: run.summary["max_reward_archive_per_area"][a])
                      for a in range(areas(cmame[0]))]
         for other in ("serene",) + BASELINES:
             if other == "cmame" or not claims.have(task, other):
@@ -302,7 +304,7 @@ def read_or_exit(folder, whole=False):
     """A campaign's grid and complete runs; with `whole`, no runs at all unless every run is
     complete (a variant compared on fewer seeds than the defaults would mislead)."""
     try:
-        grid, runs, missing = read_campaign(folder)
+        grid, runs, missing = load_campaign(folder, frames=False, genes=False)
     except (OSError, ValueError, KeyError) as error:
         sys.exit("paper_claims.py: error: cannot read campaign %s: %s" % (folder, error))
     if whole and missing:

@@ -30,9 +30,12 @@ import argparse
 import os
 import sys
 
-from serene_plots import draw_task, legend, plt, save, scatter_archives
-from serene_results import (budget_shares, budget_shares_by_phase, curve_mean_std, mean_std, read_campaign,
-                            released_max_reward, summary_csv, summary_markdown, summary_rows, write_atomically)
+import serene_checkout  # noqa: F401 (first: the checkout's serene, matplotlib's backend)
+import matplotlib.pyplot as plt  # noqa: E402
+from atomic_write import write_atomically
+from serene.plots import archive_scatter, budget_split, metric_curve, save_figure, task_map, task_picture
+from serene.results import budget_shares_by_phase, load_campaign, released_max_reward
+from summary_tables import summary_csv, summary_markdown, summary_rows
 
 FORMATS = ("png", "pdf")
 # The metrics.csv columns each --metric plots: coverage, and area %d's max reward.
@@ -46,19 +49,6 @@ def colour(grid, algorithm):
     return plt.get_cmap("tab10")(grid["algorithms"].index(algorithm) % 10)
 
 
-def column_of(name):
-    """A metrics column's value at a row, for band."""
-    return lambda run, row: float(row[name])
-
-
-def band(ax, runs, value, label, c):
-    """The mean over runs of `value(run, metrics row)`, with a ± one std band."""
-    evaluations, means, stds = curve_mean_std(runs, value)
-    ax.plot(evaluations, means, color=c, label=label, marker="o" if len(evaluations) == 1 else None)
-    ax.fill_between(evaluations, [m - s for m, s in zip(means, stds)], [m + s for m, s in zip(means, stds)],
-                    color=c, alpha=0.2, linewidth=0)
-
-
 def algorithms_of(grid, runs, task):
     return [a for a in grid["algorithms"] if (task, a) in runs]
 
@@ -69,22 +59,20 @@ def plot_coverage(grid, runs, out, metric):
     fig, axes = plt.subplots(1, len(tasks), figsize=(4.5 * len(tasks), 3.6), squeeze=False)
     for ax, task in zip(axes[0], tasks):
         for algorithm in algorithms_of(grid, runs, task):
-            band(ax, runs[(task, algorithm)], column_of(column), algorithm, colour(grid, algorithm))
+            metric_curve(runs[(task, algorithm)], column, ax, label=algorithm, color=colour(grid, algorithm))
         ax.set_title(task)
-        ax.set_xlabel("evaluations")
         ax.set_ylim(0, 1)
-        ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     axes[0][0].set_ylabel("coverage (50 x 50 grid)")
-    return save(fig, out, "coverage", FORMATS)
+    return save_figure(fig, out, "coverage", FORMATS)
 
 
 def areas_of(runs, task):
-    return next(r for (t, _), rs in runs.items() if t == task for r in rs)["config"]["problem"]["reward_areas"]
+    return next(r for (t, _), rs in runs.items() if t == task for r in rs).reward_areas
 
 
 def plot_max_reward(grid, runs, out, name, value_of, reading):
-    """One panel per (task, area) of the max reward, `value_of(area)` giving band's value."""
+    """One panel per (task, area) of the max reward, `value_of(area)` giving metric_curve's column."""
     tasks = [t for t in grid["tasks"] if any(key[0] == t for key in runs)]
     columns = max(areas_of(runs, t) for t in tasks)
     fig, axes = plt.subplots(len(tasks), columns, figsize=(4 * columns, 3.2 * len(tasks)), squeeze=False)
@@ -95,14 +83,12 @@ def plot_max_reward(grid, runs, out, name, value_of, reading):
                 ax.axis("off")
                 continue
             for algorithm in algorithms_of(grid, runs, task):
-                band(ax, runs[(task, algorithm)], value_of(a), algorithm, colour(grid, algorithm))
+                metric_curve(runs[(task, algorithm)], value_of(a), ax, label=algorithm, color=colour(grid, algorithm))
             ax.set_title("%s, area %d (%s)" % (task, a, reading), fontsize=9)
-            ax.set_xlabel("evaluations")
             ax.set_ylim(0, 1.05)
-            ax.grid(alpha=0.3)
         row[0].set_ylabel("max reward")
         row[0].legend(fontsize=8)
-    return save(fig, out, name, FORMATS)
+    return save_figure(fig, out, name, FORMATS)
 
 
 def plot_budget_split(grid, runs, out):
@@ -110,26 +96,15 @@ def plot_budget_split(grid, runs, out):
     width = max(4.5, 1.0 * (len(grid["algorithms"]) + 1) + 1.5)
     fig, axes = plt.subplots(1, len(tasks), figsize=(width * len(tasks), 3.8), squeeze=False)
     for ax, task in zip(axes[0], tasks):
-        areas = areas_of(runs, task)
-        # (label, algorithm, shares of one run) for each bar.
-        bars = [(a, a, budget_shares) for a in algorithms_of(grid, runs, task)]
+        bars = {a: runs[(task, a)] for a in algorithms_of(grid, runs, task)}
         if (task, "serene") in runs:
-            bars.append(("serene\n(released\nanalysis)", "serene", budget_shares_by_phase))
-        labels = [label for label, _, _ in bars]
-        shares = [[mean_std(list(parts))[0] for parts in zip(*[share(run, areas) for run in runs[(task, algorithm)]])]
-                  for _, algorithm, share in bars]
-        bottoms = [0.0] * len(bars)
-        for p, part in enumerate(["exploration"] + ["area %d" % a for a in range(areas)]):
-            heights = [bar[p] for bar in shares]
-            ax.bar(labels, heights, bottom=bottoms, label=part,
-                   color="0.75" if p == 0 else plt.get_cmap("Set1")(p - 1))
-            bottoms = [b + h for b, h in zip(bottoms, heights)]
+            bars["serene\n(released\nanalysis)"] = [
+                sum(parts) / len(parts) for parts in zip(*map(budget_shares_by_phase, runs[(task, "serene")]))]
+        budget_split(bars, ax)
         ax.set_title("%s: by reward (paper's text); SERENE by phase (released analysis)" % task, fontsize=9)
-        ax.set_ylim(0, 1)
         ax.set_ylabel("share of the evaluations (mean over seeds)")
-        ax.legend(fontsize=8, loc="lower right")
         ax.tick_params(axis="x", labelsize=8)
-    return save(fig, out, "budget_split", FORMATS)
+    return save_figure(fig, out, "budget_split", FORMATS)
 
 
 def plot_archives(grid, runs, out):
@@ -143,11 +118,10 @@ def plot_archives(grid, runs, out):
                 ax.axis("off")
                 continue
             run = runs[(task, algorithm)][0]
-            draw_task(ax, run["config"])
-            scatter_archives(ax, run)
-            ax.set_title("%s %s, seed %s" % (task, algorithm, run["config"]["seed"]), fontsize=9)
-            legend(ax, fontsize=6, loc="upper right")
-    return save(fig, out, "archives", FORMATS)
+            task_picture(run.config, ax)
+            archive_scatter(run.archives, ax)
+            ax.set_title("%s %s, seed %s" % (task, algorithm, run.config["seed"]), fontsize=9)
+    return save_figure(fig, out, "archives", FORMATS)
 
 
 def main():
@@ -157,7 +131,9 @@ def main():
                         help="coverage and max reward as the paper reads them (default), or over all evaluations")
     args = parser.parse_args()
     try:
-        grid, runs, missing = read_campaign(args.campaign)
+        grid, runs, missing = load_campaign(args.campaign, frames=False, genes=False)
+        for group in runs.values():
+            task_map(group[0].config)  # before any figure: a run's map that is gone is an error
     except (OSError, ValueError, KeyError) as error:
         sys.exit("plot_campaign.py: error: cannot read campaign %s: %s" % (args.campaign, error))
     for path in missing:
@@ -168,13 +144,14 @@ def main():
     os.makedirs(figures, exist_ok=True)
     column = METRICS[args.metric][1]
     paths = plot_coverage(grid, runs, figures, args.metric)
-    paths += plot_max_reward(grid, runs, figures, "max_reward", lambda a: column_of(column % a),
+    paths += plot_max_reward(grid, runs, figures, "max_reward", lambda a: column % a,
                              "paper's text" if args.metric == "paper" else "every evaluation")
     paths += plot_max_reward(grid, runs, figures, "max_reward_released",
-                             lambda a: lambda run, row: released_max_reward(run, a, float(row["evaluations"])),
+                             lambda a: lambda run: [released_max_reward(run, a, evaluations)
+                                                    for evaluations in run.metrics["evaluations"]],
                              "released analysis")
     paths += plot_budget_split(grid, runs, figures) + plot_archives(grid, runs, figures)
-    rows = summary_rows([run["summary"] for group in runs.values() for run in group])
+    rows = summary_rows([run.summary for group in runs.values() for run in group])
     for name, text in (("summary.md", summary_markdown(rows)), ("summary.csv", summary_csv(rows))):
         path = os.path.join(args.campaign, name)
         write_atomically(path, text)

@@ -11,45 +11,40 @@ import argparse
 import os
 import sys
 
-from serene_plots import draw_task, legend, plt, save, scatter_archives
-from serene_results import column, read_run
+import serene_checkout  # noqa: F401 (first: the checkout's serene, matplotlib's backend)
+import matplotlib.pyplot as plt  # noqa: E402
+from serene.plots import archive_scatter, coverage_curve, metric_curve, save_figure, task_map, task_picture
+from serene.results import load_run
 
 
 def plot_coverage(runs, out):
     fig, ax = plt.subplots(figsize=(6, 4))
     for run in runs:
-        ax.plot(column(run["metrics"], "evaluations"), column(run["metrics"], "coverage"), label=run["label"])
-    ax.set_xlabel("evaluations")
+        coverage_curve(run, ax)
     ax.set_ylabel("coverage (50 x 50 grid)")
-    ax.set_ylim(0, 1)
-    ax.grid(alpha=0.3)
     ax.legend()
-    return save(fig, out, "coverage")
+    return save_figure(fig, out, "coverage")
 
 
 def plot_max_reward(runs, out):
-    areas = runs[0]["config"]["problem"]["reward_areas"]
+    areas = runs[0].reward_areas
     fig, axes = plt.subplots(1, areas, figsize=(4 * areas, 3.5), squeeze=False)
     for a, ax in enumerate(axes[0]):
         for run in runs:
-            ax.plot(column(run["metrics"], "evaluations"), column(run["metrics"], "max_reward_area_%d" % a),
-                    label=run["label"])
+            metric_curve(run, "max_reward_area_%d" % a, ax)
         ax.set_title("area %d" % a)
-        ax.set_xlabel("evaluations")
         ax.set_ylim(0, 1.05)
-        ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("max reward")
     axes[0][0].legend(fontsize=8)
-    return save(fig, out, "max_reward")
+    return save_figure(fig, out, "max_reward")
 
 
 def plot_archives(run, out):
     fig, ax = plt.subplots(figsize=(5, 5))
-    draw_task(ax, run["config"])
-    scatter_archives(ax, run)
-    ax.set_title("final archive: " + run["label"])
-    legend(ax, fontsize=7, loc="upper right")
-    return save(fig, out, "%s_archive" % os.path.basename(os.path.normpath(run["path"])))
+    task_picture(run.config, ax)
+    archive_scatter(run.archives, ax)
+    ax.set_title("final archive: " + run.label)
+    return save_figure(fig, out, "%s_archive" % os.path.basename(os.path.normpath(run.folder)))
 
 
 def main():
@@ -58,7 +53,9 @@ def main():
     parser.add_argument("runs", nargs="+", help="run folders (each with config.json and metrics.csv)")
     args = parser.parse_args()
     try:
-        runs = [read_run(path) for path in args.runs]
+        runs = [load_run(path, frames=False, genes=False) for path in args.runs]
+        for run in runs:
+            task_map(run.config)  # before any figure: a run's map that is gone is an error
     except (OSError, ValueError, KeyError) as error:
         sys.exit("plot_runs.py: error: cannot read run: %s" % error)
     os.makedirs(args.out, exist_ok=True)

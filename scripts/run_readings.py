@@ -12,8 +12,8 @@ released analysis (the authors' code that drew the paper's figures) differ.
 """
 import math
 
-from serene_results import (budget_shares, released_budget_shares, released_first_reaching,
-                            released_max_reward)
+import serene_checkout  # noqa: F401 (before serene: the checkout's package)
+from serene.results import budget_shares, released_budget_shares, released_first_reaching, released_max_reward
 
 PAPER = "paper's text"
 RELEASED = "released analysis"
@@ -27,20 +27,20 @@ EARLY = 100000
 
 
 def areas(run):
-    return run["config"]["problem"]["reward_areas"]
+    return run.reward_areas
 
 
 def value_at(run, name, evaluations):
     """Metrics column `name` at the last row at or before `evaluations`."""
-    rows = [row for row in run["metrics"] if float(row["evaluations"]) <= evaluations]
-    return float(rows[-1][name]) if rows else 0.0
+    values = [value for done, value in zip(run.metrics["evaluations"], run.metrics[name]) if done <= evaluations]
+    return float(values[-1]) if values else 0.0
 
 
 def first_reaching(run, area, level=THRESHOLD):
     """The first metrics row whose archive max reward in `area` is >= level; inf if none."""
-    for row in run["metrics"]:
-        if float(row["max_reward_archive_area_%d" % area]) >= level:
-            return float(row["evaluations"])
+    for done, reward in zip(run.metrics["evaluations"], run.metrics["max_reward_archive_area_%d" % area]):
+        if reward >= level:
+            return float(done)
     return math.inf
 
 
@@ -59,7 +59,7 @@ def reaching(run, area, reading):
 
 def shares(run, reading):
     """The run's budget shares: unrewarded (exploration), then each area's."""
-    return (budget_shares if reading == PAPER else released_budget_shares)(run, areas(run))
+    return (budget_shares if reading == PAPER else released_budget_shares)(run)
 
 
 def exploitation_by_area(run, reading):

@@ -28,7 +28,9 @@ import os
 import shutil
 import sys
 
-from serene_results import campaign_folders_in, read_campaign, read_json, records_csv, write_atomically
+import serene_checkout  # noqa: F401 (before serene: the checkout's package)
+from atomic_write import write_atomically
+from serene.results import campaign_folders_in, load_campaign, read_json, records_csv
 
 INPUTS = "inputs"
 MANIFEST = "inputs.json"
@@ -86,17 +88,17 @@ def read_bytes(path):
 
 
 def write_record(run, folder):
-    """The run record of a complete run (read by read_campaign) into `folder`."""
+    """The run record of a complete run (read by load_campaign) into `folder`."""
     os.makedirs(folder)
     for name in ("config.json", "summary.json"):
-        shutil.copyfile(os.path.join(run["path"], name), os.path.join(folder, name))
-    metrics = os.path.join(run["path"], "metrics.csv")
+        shutil.copyfile(os.path.join(run.folder, name), os.path.join(folder, name))
+    metrics = os.path.join(run.folder, "metrics.csv")
     if os.path.exists(metrics):
         # mtime 0 and no file name: the same metrics give the same bytes.
         write_atomically(os.path.join(folder, "metrics.csv.gz"), gzip.compress(read_bytes(metrics), 9, mtime=0))
     else:
         shutil.copyfile(metrics + ".gz", os.path.join(folder, "metrics.csv.gz"))
-    write_atomically(os.path.join(folder, "reward_records.csv"), records_csv(run["records"]))
+    write_atomically(os.path.join(folder, "reward_records.csv"), records_csv(run.records))
 
 
 def collect(grid, variants, results):
@@ -107,12 +109,12 @@ def collect(grid, variants, results):
     try:
         collected = set()
         for relative, campaign in campaigns_under(grid, variants):
-            _, runs, missing = read_campaign(campaign)
+            _, runs, missing = load_campaign(campaign, frames=False, genes=False)
             os.makedirs(os.path.join(building, relative), exist_ok=True)
             shutil.copyfile(os.path.join(campaign, "campaign.json"), os.path.join(building, relative, "campaign.json"))
             for group in runs.values():
                 for run in group:
-                    name = os.path.relpath(run["path"], campaign)
+                    name = os.path.relpath(run.folder, campaign)
                     write_record(run, os.path.join(building, relative, name))
                     collected.add(os.path.join(relative, name))
             for path in missing:

@@ -7,7 +7,9 @@ Usage: summarize_runs.py RUN_DIR [RUN_DIR ...]
 import os
 import sys
 
-from serene_results import read_json, summary_markdown, summary_rows
+import serene_checkout  # noqa: F401 (before serene: the checkout's package)
+from serene.results import read_json
+from summary_tables import summary_markdown, summary_rows
 
 
 def main():

@@ -6,11 +6,26 @@
   with ``ask()`` / ``tell(evaluations)``; a run told what the task computes is the
   run its task binary makes with the same seed.
 - ``serene.results.load_run(folder)``: the tables of a run folder.
+- ``serene.plots``: archive heatmaps, coverage curves, budget splits (needs matplotlib).
 - ``serene.Problem``, ``serene.Evaluations``: what a task written in Python gives.
 
 The full reference is docs/python.md.
 """
-from serene._seam import Evaluations, Problem
-from serene import algorithms, results, tasks
+import importlib
+from typing import Any
 
-__all__ = ["Problem", "Evaluations", "tasks", "algorithms", "results"]
+from serene._seam import Evaluations, Problem
+from serene import results
+
+# Imported on first use: tasks and algorithms need the compiled extension _core, plots
+# matplotlib; results and the seam need neither (scripts/ read run folders from a checkout).
+_ON_FIRST_USE = ("tasks", "algorithms", "plots")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _ON_FIRST_USE:
+        return importlib.import_module("serene." + name)
+    raise AttributeError("module 'serene' has no attribute %r" % name)
+
+
+__all__ = ["Problem", "Evaluations", "tasks", "algorithms", "results", "plots"]

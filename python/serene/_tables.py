@@ -1,6 +1,7 @@
 """Tables as the run files hold them: CSV text to NumPy columns or a pandas DataFrame."""
 import csv
 import io
+import re
 from typing import Any, Dict, Optional
 
 import numpy as np
@@ -34,11 +35,18 @@ def pandas_or_none(frames: Optional[bool]) -> Any:
     return pandas
 
 
-def parse_table(text: str, frames: Optional[bool] = None) -> Any:
+def parse_table(text: str, frames: Optional[bool] = None, name: str = "table",
+                skip: Optional["re.Pattern[str]"] = None) -> Any:
     """A CSV table with a header row: {column: array} (whole numbers int64, reals
-    float64 read exactly, other text as objects), or a DataFrame with pandas."""
+    float64 read exactly, other text as objects), or a DataFrame with pandas.
+    Columns whose name matches `skip` are left out; a row of another length than the
+    header is a ValueError naming `name` and the line."""
     rows = list(csv.reader(io.StringIO(text)))
     header, body = (rows[0], rows[1:]) if rows else ([], [])
-    table: Dict[str, np.ndarray] = {name: _column([row[c] for row in body]) for c, name in enumerate(header)}
+    for line, row in enumerate(body, start=2):
+        if len(row) != len(header):
+            raise ValueError("%s, line %d: %d cells where the header has %d" % (name, line, len(row), len(header)))
+    table: Dict[str, np.ndarray] = {column: _column([row[c] for row in body]) for c, column in enumerate(header)
+                                    if not (skip and skip.match(column))}
     pandas = pandas_or_none(frames)
     return pandas.DataFrame(table) if pandas else table

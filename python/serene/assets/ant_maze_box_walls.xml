@@ -1,0 +1,1 @@
+../../../tasks/antmaze/assets/ant_maze_box_walls.xml
