@@ -58,6 +58,9 @@ if(SERENE_BUILD_TESTS)
   add_test(NAME python.pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${python_environment}")
+  # pip install . into a fresh venv, building in this tree (scripts/test-pip-install.sh).
+  add_test(NAME python.pip_install COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-pip-install.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(python.pip_install PROPERTIES ENVIRONMENT "PYTHON=${Python_EXECUTABLE}")
   file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.py)
   foreach(example IN LISTS examples)
     get_filename_component(example_name "${example}" NAME_WE)

@@ -12,6 +12,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-scipy
   pybind11-dev python3-dev python3-pytest
+  python3-venv python3-pip python3-setuptools python3-wheel
 )
 
 missing=()

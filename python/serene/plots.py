@@ -19,6 +19,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from serene._assets import SHIPPED_MAZE, asset_path
 from serene._pbm import read_pbm
@@ -118,7 +119,10 @@ def archive_heatmap(archive: Any, ax: Optional[Any] = None, *, bounds: Any = Non
     ax = _axes(ax)
     image = ax.imshow(np.ma.masked_invalid(grid.T), origin="lower", cmap=cmap, aspect="auto", interpolation="nearest",
                       extent=(lower[x], upper[x], lower[y], upper[y]))
-    ax.figure.colorbar(image, ax=ax, label="best reward" if value == "reward" else "policies in the cell")
+    if value == "reward":
+        ax.figure.colorbar(image, ax=ax, label="best reward")
+    else:
+        ax.figure.colorbar(image, ax=ax, label="policies in the cell", ticks=MaxNLocator(integer=True))
     ax.set_xlabel("BD %d" % x)
     ax.set_ylabel("BD %d" % y)
     return ax

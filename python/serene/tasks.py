@@ -14,6 +14,7 @@ from typing import Any, Dict, List, Optional
 import numpy as np
 
 from serene import _core
+from serene._assets import SHIPPED_ANT_MODEL, SHIPPED_MAZE, asset_path
 from serene._seam import Evaluations, Problem
 
 
@@ -60,12 +61,13 @@ class Task:
 
 
 class HardMaze(Task):
-    """The libfastsim-compatible HardMaze; ``map``: a maze bitmap (binary PBM)."""
+    """The libfastsim-compatible HardMaze; ``map``: a maze bitmap (binary PBM),
+    default the shipped maze (the package's copy)."""
 
     name = "hardmaze"
 
     def __init__(self, *, map: Optional[str] = None, **runtime: Any):
-        super().__init__(map=map, **runtime)
+        super().__init__(map=map or asset_path(SHIPPED_MAZE), **runtime)
 
 
 class Curling(Task):
@@ -89,7 +91,7 @@ class RedundantArm(Task):
 class AntMaze(Task):
     """The ant maze (built only with MuJoCo); ``backend``: "mujoco" (MuJoCo 2.2.2, the
     reference, default) or "soa" (the project's own physics, faster); ``model``: its
-    MJCF file; ``reset_noise``: "on" (the original, drawn from ``seed``) or "off"."""
+    MJCF file (default: the package's copy of the shipped one); ``reset_noise``: "on" (the original, drawn from ``seed``) or "off"."""
 
     name = "antmaze"
 
@@ -97,7 +99,8 @@ class AntMaze(Task):
                  reset_noise: Optional[str] = None, **runtime: Any):
         if self.name not in _core.task_names():
             raise RuntimeError("this build of serene has no ant maze (it needs MuJoCo: libmujoco-dev)")
-        super().__init__(backend=backend, model=model, reset_noise=reset_noise, **runtime)
+        super().__init__(backend=backend, model=model or asset_path(SHIPPED_ANT_MODEL), reset_noise=reset_noise,
+                         **runtime)
 
 
 __all__ = ["Task", "HardMaze", "Curling", "RedundantArm", "AntMaze"]

@@ -58,7 +58,7 @@ def test_a_run_record_reads_as_its_run(tmp_path):
     kept = load_run(str(record), frames=False)
     assert kept.archives == {} and kept.tables == {} and kept.records == run.records
     assert kept.metrics["coverage"].tolist() == run.metrics["coverage"].tolist()
-    assert kept.problem == serene.Problem(33, [(0.0, 1.0), (0.0, 1.0)], 2) and kept.label == "hardmaze me (seed 1)"
+    assert kept.problem == serene.Problem(63, [(0.0, 1.0), (0.0, 1.0)], 2) and kept.label == "hardmaze me (seed 1)"
 
 
 def test_a_table_with_a_row_of_another_length_is_one_error_naming_its_line(tmp_path):
