@@ -35,10 +35,13 @@ function(serene_position_independent target)
 endfunction()
 serene_position_independent(serene_campaign_lib)
 
-file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serene/*)
+# The package's files and its assets (links to the shipped maze and ant models in
+# the source tree, copied as files: serene/_assets.py).
+file(GLOB package_files LIST_DIRECTORIES false CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/serene/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/serene/assets/*)
 set(copied_package_files)
 foreach(source IN LISTS package_files)
-  get_filename_component(file_name "${source}" NAME)
+  file(RELATIVE_PATH file_name "${CMAKE_CURRENT_SOURCE_DIR}/serene" "${source}")
   set(copy "${CMAKE_CURRENT_BINARY_DIR}/serene/${file_name}")
   add_custom_command(OUTPUT "${copy}" COMMAND ${CMAKE_COMMAND} -E copy_if_different "${source}" "${copy}"
                      DEPENDS "${source}")
@@ -55,6 +58,9 @@ if(SERENE_BUILD_TESTS)
   add_test(NAME python.pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${python_environment}")
+  # pip install . into a fresh venv, building in this tree (scripts/test-pip-install.sh).
+  add_test(NAME python.pip_install COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-pip-install.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(python.pip_install PROPERTIES ENVIRONMENT "PYTHON=${Python_EXECUTABLE}")
   file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.py)
   foreach(example IN LISTS examples)
     get_filename_component(example_name "${example}" NAME_WE)
