@@ -207,8 +207,11 @@ void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>
     const Vec3 half = scale(axis, geom.half_length);
     const Vec3 local_centre = rotate_back(world.rot, sub(centre, world.pos));
     const double t = nearest_on_segment(local_centre, rotate_back(world.rot, half), world.half_size);
-    if (sphere_box(add(centre, scale(half, t)), geom.radius, world, pair.margin, touch)) keep(touch, none);
-    if ((t == 1 || t == -1) && touch.dist > -geom.radius && sphere_box(sub(centre, scale(half, t)), geom.radius, world, pair.margin, touch))
+    if (!sphere_box(add(centre, scale(half, t)), geom.radius, world, pair.margin, touch)) continue;
+    keep(touch, none);
+    // The other end too, unless the nearest point's centre is inside the box (that one contact, as MuJoCo).
+    if ((t == 1 || t == -1) && touch.dist > -geom.radius &&
+        sphere_box(sub(centre, scale(half, t)), geom.radius, world, pair.margin, touch))
       keep(touch, none);
   }
 }
