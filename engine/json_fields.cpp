@@ -1,6 +1,7 @@
 #include "engine/json_fields.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -12,14 +13,16 @@ namespace {
   throw JsonFieldError((path.empty() ? std::string("the document") : path) + ": " + problem);
 }
 
-// A whole number as one; otherwise the fewest significant digits that read back as v.
+// A whole number as one; otherwise the fewest significant digits that read
+// back as v. strtod, not stod: near the limits a rounded text overflows
+// (2e+308) or reads back subnormal (1e-310), where stod throws.
 std::string shortest(double v) {
   if (v == std::trunc(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   for (int digits = 1;; ++digits) {
     std::ostringstream text;
     text.precision(digits);
     text << v;
-    if (digits == 17 || std::stod(text.str()) == v) return text.str();
+    if (digits == 17 || std::strtod(text.str().c_str(), nullptr) == v) return text.str();
   }
 }
 

@@ -87,6 +87,16 @@ TEST(HardmazeTaskFile, EachBadFieldIsNamedByItsPath) {
             "reward_areas[0].x: must be in [0, 240], got 300");
 }
 
+// A number next to the double limits (a subnormal, the largest double) is
+// named in its refusal like any other, not a crash while the message is written.
+TEST(HardmazeTaskFile, NumbersAtTheDoubleLimitsAreRefusedByName) {
+  EXPECT_EQ(refusal(R"({"world_size": 1e-310})"), "world_size: must be in [24, 6000], got 1e-310");
+  EXPECT_EQ(refusal(R"({"laser_range": 1.7976931348623157e308})"),
+            "laser_range: must be in (0, 120], got 1.7976931348623157e+308");
+  EXPECT_EQ(refusal(R"({"reward_areas": [{"x": 1, "y": 2, "radius": -5e-324}]})"),
+            "reward_areas[0].radius: must be in (0, 600], got -5e-324");
+}
+
 class HardmazeTaskFileBinary : public serene::testing::TaskBinaryTest {
  protected:
   HardmazeTaskFileBinary() : TaskBinaryTest(SERENE_HARDMAZE_BINARY, "serene_hardmaze") {}
@@ -208,6 +218,21 @@ TEST_F(HardmazeTaskFileBinary, ABadFileIsOneLineNamingTheField) {
   expect_error("--task-file " + walled.string() + " --budget 10 --out " + (dir_ / "run").string(),
                ": map: map " + kShippedMap + ": the robot's start (1, 1, radius 10) touches a wall");
   EXPECT_FALSE(fs::exists(dir_ / "run"));
+}
+
+// The binary and a campaign refuse a number at the double limits with one
+// line naming the field (exit code 2), as any other bad field.
+TEST_F(HardmazeTaskFileBinary, ANumberAtTheDoubleLimitsIsAOneLineError) {
+  const auto file = write_file("tiny.json", R"({"world_size": 1e-310})");
+  expect_error("--task-file " + file.string() + " --budget 10 --out " + (dir_ / "run").string(),
+               "task file " + file.string() + ": world_size: must be in [24, 6000], got 1e-310");
+  const auto campaign = run_command(std::string(SERENE_CAMPAIGN_BINARY) +
+                                    " --tasks hardmaze --algos rnd --seeds 1 --budget 10 --out " +
+                                    (dir_ / "c").string() + " -- --task-file " + file.string());
+  EXPECT_EQ(campaign.exit_code, 2);
+  EXPECT_NE(campaign.err.find("world_size: must be in [24, 6000], got 1e-310"), std::string::npos) << campaign.err;
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  EXPECT_FALSE(fs::exists(dir_ / "c"));
 }
 
 }  // namespace

@@ -110,6 +110,13 @@ def test_bad_settings_are_a_value_error_naming_them():
         serene.tasks.HardMaze(map="/nonexistent/maze.pbm")
 
 
+def test_a_task_file_number_at_the_double_limits_is_a_value_error_naming_it(tmp_path):
+    path = tmp_path / "tiny.json"
+    path.write_text('{"world_size": 1e-310}')
+    with pytest.raises(ValueError, match=re.escape("world_size: must be in [24, 6000], got 1e-310")):
+        serene.tasks.HardMaze(task_file=str(path))
+
+
 def test_simulation_releases_the_gil(arm):
     """A second Python thread keeps running while a long batch is simulated."""
     genomes = random_genomes(arm.problem, 20000, seed=2)
