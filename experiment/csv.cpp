@@ -17,28 +17,48 @@ std::string_view trim(std::string_view text) {
   return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
 }
 
+enum class StrtodReading { number, overflow, not_a_number };
+
 // std::strtod's answer, which parse_number must give: a NUL-terminated copy.
-bool parse_with_strtod(std::string_view field, double& value) {
+// Underflow to a tiny value is a number; overflow to infinity is told apart.
+StrtodReading read_with_strtod(std::string_view field, double& value) {
   const std::string text(field);
   char* end = nullptr;
   errno = 0;
   value = std::strtod(text.c_str(), &end);
-  // Underflow to a tiny value is fine; overflow to infinity is not a number we accept.
-  return end == text.c_str() + text.size() && !(errno == ERANGE && std::isinf(value));
+  if (text.empty() || end != text.c_str() + text.size()) return StrtodReading::not_a_number;
+  return errno == ERANGE && std::isinf(value) ? StrtodReading::overflow : StrtodReading::number;
 }
 
 }  // namespace
 
-CsvReader::CsvReader(const std::string& path) : path_(path), in_(path) {
+CsvReader::CsvReader(const std::string& path, std::size_t max_line_chars)
+    : path_(path), in_(path), line_(max_line_chars + 1, '\0') {
   if (!in_) throw BadInputFile("cannot read " + path + ": " + std::strerror(errno));
 }
 
+bool CsvReader::read_line(std::string_view& line) {
+  in_.getline(line_.data(), static_cast<std::streamsize>(line_.size()));
+  const auto read = static_cast<std::size_t>(in_.gcount());
+  if (in_.bad()) throw BadInputFile("cannot read " + path_);
+  if (in_.eof()) {  // a last line without its line end, or nothing left
+    if (read == 0) return false;
+    line = std::string_view(line_.data(), read);
+  } else if (in_.fail()) {  // the buffer filled before a line end
+    throw BadInputFile(path_ + ":" + std::to_string(line_number_ + 1) + ": the line is longer than " +
+                       std::to_string(line_.size() - 1) + " characters");
+  } else {
+    line = std::string_view(line_.data(), read - 1);  // getline counted the line end too
+  }
+  ++line_number_;
+  return true;
+}
+
 bool CsvReader::next(int& line_number, std::vector<std::string_view>& fields) {
-  while (std::getline(in_, line_)) {
-    ++line_number_;
-    if (trim(line_).empty()) continue;
+  std::string_view line;
+  while (read_line(line)) {
+    if (trim(line).empty()) continue;
     fields.clear();
-    const std::string_view line(line_);
     // n commas make n + 1 fields, a trailing comma an empty last one.
     for (std::size_t begin = 0;;) {
       const std::size_t comma = line.find(',', begin);
@@ -49,7 +69,6 @@ bool CsvReader::next(int& line_number, std::vector<std::string_view>& fields) {
     line_number = line_number_;
     return true;
   }
-  if (in_.bad()) throw BadInputFile("cannot read " + path_);
   return false;
 }
 
@@ -70,7 +89,12 @@ bool parse_number(std::string_view field, double& value) {
   const char* end = field.data() + field.size();
   const auto [stop, error] = std::from_chars(field.data(), end, value);
   if (error == std::errc() && stop == end) return true;
-  return !field.empty() && parse_with_strtod(field, value);
+  return read_with_strtod(field, value) == StrtodReading::number;
+}
+
+bool overflows_double(std::string_view field) {
+  double value = 0.0;
+  return read_with_strtod(field, value) == StrtodReading::overflow;
 }
 
 std::string format_exact(double value) {

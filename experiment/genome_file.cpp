@@ -8,11 +8,17 @@ namespace serene {
 
 namespace {
 
+// A gene is a number: %.17g takes 24 characters, spreadsheets fewer. The
+// bound keeps a row's memory that of its genes, whatever the file holds.
+constexpr std::size_t kMaxGeneChars = 128;
+
 // A header names columns: no cell of it is a number (g0,g1,... or any other
-// names). A row with a number in it is a genome, typos and all.
+// names), too large for a double or not. A row with a number in it is a
+// genome, typos and all.
 bool is_header(const std::vector<std::string_view>& fields) {
   double value = 0.0;
-  return std::none_of(fields.begin(), fields.end(), [&](std::string_view cell) { return parse_number(cell, value); });
+  return std::none_of(fields.begin(), fields.end(),
+                      [&](std::string_view cell) { return parse_number(cell, value) || overflows_double(cell); });
 }
 
 // Spreadsheet programs start a UTF-8 CSV with a byte order mark.
@@ -24,7 +30,7 @@ void drop_byte_order_mark(std::vector<std::string_view>& fields) {
 }  // namespace
 
 GenomeFileReader::GenomeFileReader(const std::string& path, std::size_t genome_size)
-    : path_(path), genome_size_(genome_size), csv_(path) {}
+    : path_(path), genome_size_(genome_size), csv_(path, genome_size * (kMaxGeneChars + 1)) {}
 
 bool GenomeFileReader::read_block(std::size_t max_rows, GenomeMatrix& block) {
   block.resize(0, genome_size_);  // keeps its capacity: a block's memory is reused
@@ -45,10 +51,16 @@ bool GenomeFileReader::read_block(std::size_t max_rows, GenomeMatrix& block) {
     block.resize(rows + 1, genome_size_);
     double* genes = block.row(rows);
     for (std::size_t g = 0; g < genome_size_; ++g) {
-      if (!parse_number(fields_[g], genes[g]))
-        throw bad_row("gene " + std::to_string(g) + " is not a number: '" + std::string(fields_[g]) + "'");
-      if (!std::isfinite(genes[g]))
-        throw bad_row("gene " + std::to_string(g) + " is not finite: '" + std::string(fields_[g]) + "'");
+      const std::string_view cell = fields_[g];
+      const auto bad_gene = [&](const std::string& what) {
+        return bad_row("gene " + std::to_string(g) + " " + what);
+      };
+      if (cell.size() > kMaxGeneChars)
+        throw bad_gene("is longer than " + std::to_string(kMaxGeneChars) + " characters");
+      if (!parse_number(cell, genes[g]))
+        throw bad_gene((overflows_double(cell) ? "is out of a double's range: '" : "is not a number: '") +
+                       std::string(cell) + "'");
+      if (!std::isfinite(genes[g])) throw bad_gene("is not finite: '" + std::string(cell) + "'");
     }
     ++rows;
   }

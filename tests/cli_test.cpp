@@ -220,6 +220,37 @@ TEST_F(RedarmBinary, OnlyARowWithoutNumbersIsAHeader) {
                "typo.csv:1: gene 0 is not a number: '0.1x'");
 }
 
+// A cell too big for a double (1e400) is a number all the same: a first row
+// of them is a genome to refuse, not a header that silently drops it.
+TEST_F(RedarmBinary, AFirstRowOfOutOfRangeNumbersIsAGenomeNotAHeader) {
+  const fs::path huge = write_file("huge.csv", constant_genome_row("1e400") + "\n" + constant_genome_row("0.1") + "\n");
+  const fs::path out = dir_ / "results.csv";
+  expect_error("--eval " + huge.string() + " --out " + out.string(), "huge.csv:1: gene 0 is out of a double's range: '1e400'");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A line and a cell are bounded: a line of commas, or a file without line
+// ends (/dev/zero), is refused once the bound is passed, without reading it
+// whole (the address space is limited to show it; the sanitizers need theirs).
+TEST_F(RedarmBinary, ALineOrACellPastItsBoundIsRefusedWithoutReadingItWhole) {
+  const fs::path out = dir_ / "results.csv";
+  const fs::path commas = write_file("commas.csv", std::string(1 << 20, ',') + "\n");
+  expect_error("--eval " + commas.string() + " --out " + out.string(), "commas.csv:1: the line is longer than");
+  std::string long_cell = constant_genome_row("0.1");
+  long_cell.replace(0, 3, "0." + std::string(300, '1'));
+  const fs::path cell = write_file("cell.csv", long_cell + "\n");
+  expect_error("--eval " + cell.string() + " --out " + out.string(), "cell.csv:1: gene 0 is longer than");
+#if defined(__SANITIZE_ADDRESS__)
+  const std::string limit;
+#else
+  const std::string limit = "ulimit -v 400000; ";
+#endif
+  const Result zeros = run_command(limit + binary_ + " --eval /dev/zero --out " + out.string());
+  EXPECT_EQ(zeros.exit_code, 2) << zeros.err;
+  EXPECT_NE(zeros.err.find("/dev/zero:1: the line is longer than"), std::string::npos) << zeros.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(RedarmBinary, EarlierResultsAreNeverOverwrittenByMistake) {
   const fs::path run_dir = dir_ / "earlier";
   fs::create_directories(run_dir);

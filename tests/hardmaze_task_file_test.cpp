@@ -212,6 +212,8 @@ TEST_F(HardmazeTaskFileBinary, ABadFileIsOneLineNamingTheField) {
                "task file " + file.string() + ": lasers[1].angle_degrees: not a number");
   expect_error("--task-file " + (dir_ / "none.json").string() + " --budget 10 --out " + (dir_ / "run").string(),
                "none.json: cannot read it");
+  expect_error("--task-file /dev/zero --budget 10 --out " + (dir_ / "run").string(),
+               "task file /dev/zero: longer than 1048576 bytes");
   const auto not_json = write_file("broken.json", "{\"lasers\": [");
   expect_error("--task-file " + not_json.string() + " --budget 10 --out " + (dir_ / "run").string(), "not JSON");
   const auto walled = write_file("walled.json", R"({"map": ")" + kShippedMap + R"(", "start": {"x": 1, "y": 1}})");
