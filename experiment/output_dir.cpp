@@ -56,6 +56,19 @@ void refuse_irregular_run_files(const std::string& dir) {
   }
 }
 
+// The writes are renames in `folder`: it must take a new file. Throws
+// std::runtime_error(refusal) if it does not.
+void require_writable_folder(const fs::path& folder, const std::string& refusal) {
+  const std::string probe = (folder / ".serene-write-test").string();
+  try {
+    write_file_atomically(probe, "");
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error(refusal);
+  }
+  std::error_code error;
+  fs::remove(probe, error);
+}
+
 }  // namespace
 
 bool is_run_file(const std::string& name) {
@@ -73,13 +86,7 @@ void prepare_output_dir(const std::string& path, bool overwrite) {
   } else if (!fs::create_directories(path, error)) {
     throw std::runtime_error("cannot create --out folder " + path + ": " + error.message());
   }
-  const std::string probe = (fs::path(path) / ".serene-write-test").string();
-  try {
-    write_file_atomically(probe, "");
-  } catch (const std::runtime_error&) {
-    throw std::runtime_error("--out folder " + path + " is not writable");
-  }
-  fs::remove(probe, error);
+  require_writable_folder(path, "--out folder " + path + " is not writable");
 }
 
 void remove_earlier_run(const std::string& dir) {
@@ -107,18 +114,22 @@ void remove_earlier_run(const std::string& dir) {
 
 std::string check_output_file(const std::string& path, bool overwrite) {
   std::error_code error;
+  std::string target = path;
   if (fs::exists(fs::symlink_status(path, error))) {
     if (!fs::is_regular_file(fs::status(path, error)))
       throw std::runtime_error("--out " + path + " is " + what_is(path) + ", not a regular file");
     if (!overwrite) throw std::runtime_error("--out " + path + " exists (pass --overwrite to replace it)");
     // Through a link, the file it names is replaced and the link stays.
-    if (fs::is_symlink(fs::symlink_status(path, error))) return fs::canonical(path).string();
-    return path;
+    if (fs::is_symlink(fs::symlink_status(path, error))) target = fs::canonical(path).string();
+  } else {
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, error))
+      throw std::runtime_error("--out " + path + ": folder " + parent.string() + " does not exist");
   }
-  const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, error))
-    throw std::runtime_error("--out " + path + ": folder " + parent.string() + " does not exist");
-  return path;
+  const fs::path folder = fs::path(target).parent_path();
+  require_writable_folder(folder.empty() ? fs::path(".") : folder,
+                          "--out " + path + ": folder " + (folder.empty() ? "." : folder.string()) + " is not writable");
+  return target;
 }
 
 }  // namespace serene

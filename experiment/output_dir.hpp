@@ -25,9 +25,9 @@ bool is_run_file(const std::string& name);
 void remove_earlier_run(const std::string& dir);
 
 // The file the results of --eval go to: `path`, or the file a symbolic link
-// names. Refuses an existing file unless `overwrite`, a missing parent folder,
-// and anything but a regular file (a folder, a device such as /dev/stdout, a
-// FIFO, a socket, a dangling link), which a rename would replace.
+// names. Refuses an existing file unless `overwrite`, a missing or unwritable
+// parent folder, and anything but a regular file (a folder, a device such as
+// /dev/stdout, a FIFO, a socket, a dangling link), which a rename would replace.
 std::string check_output_file(const std::string& path, bool overwrite);
 
 }  // namespace serene

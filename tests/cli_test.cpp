@@ -251,6 +251,13 @@ TEST_F(RedarmBinary, ALineOrACellPastItsBoundIsRefusedWithoutReadingItWhole) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The results file's folder must be writable, found before any genome is
+// replayed: bad input, exit code 2, as for a run folder.
+TEST_F(RedarmBinary, AResultsFolderThatCannotBeWrittenIsBadInput) {
+  const fs::path good = write_file("good.csv", constant_genome_row("0") + "\n");
+  expect_error("--eval " + good.string() + " --out /proc/self/results.csv", "/proc/self is not writable");
+}
+
 TEST_F(RedarmBinary, EarlierResultsAreNeverOverwrittenByMistake) {
   const fs::path run_dir = dir_ / "earlier";
   fs::create_directories(run_dir);
