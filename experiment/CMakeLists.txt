@@ -4,6 +4,7 @@ add_library(serene_experiment STATIC
   batch_split.cpp
   checkpoint_file.cpp
   csv.cpp
+  error_line.cpp
   evaluation_journal.cpp
   genome_file.cpp
   journal_evaluator.cpp

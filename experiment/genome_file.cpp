@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "experiment/error_line.hpp"
+
 namespace serene {
 
 namespace {
@@ -59,8 +61,8 @@ bool GenomeFileReader::read_block(std::size_t max_rows, GenomeMatrix& block) {
         throw bad_gene("is longer than " + std::to_string(kMaxGeneChars) + " characters");
       if (!parse_number(cell, genes[g]))
         throw bad_gene((overflows_double(cell) ? "is out of a double's range: '" : "is not a number: '") +
-                       std::string(cell) + "'");
-      if (!std::isfinite(genes[g])) throw bad_gene("is not finite: '" + std::string(cell) + "'");
+                       escape_control_characters(cell) + "'");
+      if (!std::isfinite(genes[g])) throw bad_gene("is not finite: '" + escape_control_characters(cell) + "'");
     }
     ++rows;
   }

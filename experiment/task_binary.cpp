@@ -10,6 +10,7 @@
 #include "experiment/atomic_file.hpp"
 #include "experiment/checkpoint_file.hpp"
 #include "experiment/csv.hpp"
+#include "experiment/error_line.hpp"
 #include "experiment/journal_evaluator.hpp"
 #include "experiment/metrics_log.hpp"
 #include "experiment/output_dir.hpp"
@@ -354,7 +355,7 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
       return 0;
     }
     if (!error.empty()) {
-      std::cerr << program << ": error: " << error << '\n';
+      std::cerr << error_line(program, error) << '\n';
       world.error_line_printed();
     }
     world.stop_workers();

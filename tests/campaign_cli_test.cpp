@@ -191,7 +191,7 @@ TEST_F(CampaignBinary, ASecondCampaignOnAFolderInUseIsRefused) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!fs::exists(dir_ / "c" / "campaign.json") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  expect_error(grid, "--out " + out("c") + " is in use by another serene_campaign");
+  expect_error(grid, " is in use by another serene_campaign");
   EXPECT_EQ(exit_code(first), 0);
   // Once it has ended, the same command finds the runs complete.
   const Result after = run(grid);
@@ -207,9 +207,12 @@ TEST_F(CampaignBinary, ASecondCampaignOnAFolderInUseIsRefused) {
   const int one_code = exit_code(one), other_code = exit_code(other);
   EXPECT_EQ(std::min(one_code, other_code), 0);
   ASSERT_EQ(std::max(one_code, other_code), 2);
+  // One line (this test's long paths lose their middles to fit in 240 characters).
   const std::string refused = slurp(dir_ / (one_code == 2 ? "one.err" : "other.err"));
-  EXPECT_EQ(refused, "serene_campaign: error: --out " + out("c") + " is in use by another serene_campaign (it holds " +
-                         out("c") + "/campaign.lock); wait for it to end, or stop it\n");
+  expect_one_error_line(refused);
+  EXPECT_NE(refused.find(" is in use by another serene_campaign (it holds "), std::string::npos) << refused;
+  const std::string end = "/c/campaign.lock); wait for it to end, or stop it\n";
+  EXPECT_EQ(refused.substr(refused.size() - end.size()), end) << refused;
 }
 
 TEST_F(CampaignBinary, InterruptedCampaignResumesToTheSameResults) {

@@ -411,9 +411,8 @@ TEST_F(RedarmCheckpoints, ResumeHoldsTheCheckpointToTheFoldersConfigJson) {
 
   // A checkpoint copied from another algorithm's folder.
   fs::copy_file(serene / kCheckpointFileName, ns / kCheckpointFileName, fs::copy_options::overwrite_existing);
-  expect_refusal(resume, ns, "--resume " + ns.string() +
-                                 ": config.json disagrees with the checkpoint: algorithm (checkpoint: \"serene\", "
-                                 "config.json: \"ns\")");
+  expect_refusal(resume, ns, "config.json disagrees with the checkpoint: algorithm (checkpoint: \"serene\", "
+                             "config.json: \"ns\")");
   std::ofstream(ns / kCheckpointFileName, std::ios::binary) << ns_checkpoint;
   // An edited config.json.
   nlohmann::json edited = nlohmann::json::parse(ns_config);

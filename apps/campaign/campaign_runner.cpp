@@ -14,6 +14,7 @@
 #include "apps/campaign/run_folder.hpp"
 #include "apps/campaign/task_registry.hpp"
 #include "apps/campaign/worker_share.hpp"
+#include "experiment/error_line.hpp"
 
 namespace serene {
 
@@ -107,7 +108,7 @@ CampaignTally run_campaign(const CampaignGrid& grid, const CampaignOptions& opti
         const TaskBinding task = make_task_binding(run.spec.task);
         code = run_in_process(task, campaign_run(run.spec, run.folder, run.state, resources, grid.run_arguments, task));
       } catch (const std::exception& error) {  // the file system failing under the campaign
-        std::cerr << "serene_campaign: error: " + run_name(run.spec) + ": " + error.what() + "\n" << std::flush;
+        std::cerr << error_line("serene_campaign", run_name(run.spec) + ": " + error.what()) + "\n" << std::flush;
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       {

@@ -17,6 +17,7 @@
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/campaign_tally.hpp"
 #include "apps/campaign/task_registry.hpp"
+#include "experiment/error_line.hpp"
 #include "experiment/rank_world.hpp"
 
 namespace {
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
   // waiting for the others. The verdict is {"exit": code} or {"grid": ...}.
   const auto refuse = [&](const std::string& error) {
     if (world.is_root()) {
-      std::cerr << kProgram << ": error: " << error << '\n';
+      std::cerr << error_line(kProgram, error) << '\n';
       world.error_line_printed();
     }
     return nlohmann::json{{"exit", 2}};
@@ -162,8 +163,9 @@ int main(int argc, char** argv) {
   for (const std::string& report : reports) tallies.push_back(tally_from_json(nlohmann::json::parse(report)));
   const CampaignTally total = sum_tallies(tallies);
   if (!total.failed.empty()) {
-    std::cerr << kProgram << ": error: failed: " << joined(total.failed, ", ") << " ("
-              << describe_tally(total, world.size()) << "); their errors are above\n";
+    std::cerr << error_line(kProgram, "failed: " + joined(total.failed, ", ") + " (" +
+                                          describe_tally(total, world.size()) + "); their errors are above")
+              << '\n';
     world.error_line_printed();
     return 1;
   }

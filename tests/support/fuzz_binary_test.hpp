@@ -36,8 +36,8 @@ class FuzzBinaryTest : public TaskBinaryTest {
     if (result.exit_code == 0) return false;
     EXPECT_NE(std::find(error_codes.begin(), error_codes.end(), result.exit_code), error_codes.end())
         << "exit code " << result.exit_code << "; stderr: " << printable(result.err, 2000);
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << printable(result.err, 2000);
-    EXPECT_EQ(result.err.rfind(program_ + ": error: ", 0), 0u) << printable(result.err, 2000);
+    SCOPED_TRACE(printable(result.err, 2000));
+    expect_one_error_line(result.err);
     return true;
   }
 };

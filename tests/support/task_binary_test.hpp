@@ -78,9 +78,18 @@ class TaskBinaryTest : public ::testing::Test {
     SCOPED_TRACE(arguments);
     const Result result = run(arguments);
     EXPECT_EQ(result.exit_code, 2);
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-    EXPECT_EQ(result.err.rfind(program_ + ": error: ", 0), 0u) << result.err;
+    expect_one_error_line(result.err);
     EXPECT_NE(result.err.find(what), std::string::npos) << result.err;
+  }
+
+  // docs/cli.md's error line: "<program>: error: ...", one line of at most
+  // 240 characters, with no control character in it.
+  void expect_one_error_line(const std::string& err) const {
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(err.rfind(program_ + ": error: ", 0), 0u) << err;
+    const std::string line = err.substr(0, err.find('\n'));
+    EXPECT_LE(line.size(), 240u) << err;
+    EXPECT_TRUE(std::none_of(line.begin(), line.end(), [](char c) { return c >= 0 && c < 0x20; })) << err;
   }
 
   fs::path write_file(const std::string& name, const std::string& text) const {
