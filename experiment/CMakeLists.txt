@@ -3,6 +3,7 @@ add_library(serene_experiment STATIC
   atomic_file.cpp
   batch_split.cpp
   checkpoint_file.cpp
+  command_line.cpp
   csv.cpp
   error_line.cpp
   evaluation_journal.cpp

@@ -9,6 +9,7 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "experiment/atomic_file.hpp"
 #include "experiment/checkpoint_file.hpp"
+#include "experiment/command_line.hpp"
 #include "experiment/csv.hpp"
 #include "experiment/error_line.hpp"
 #include "experiment/journal_evaluator.hpp"
@@ -330,8 +331,7 @@ Checkpoint prepare_resume(CLI::App& app, RunConfig& config, const TaskBinding& t
   } catch (const std::invalid_argument& bad) {
     throw UsageError(path + ": its settings do not fit this build: " + bad.what());
   }
-  std::vector<std::string> arguments(command_line.rbegin(), command_line.rend() - 1);  // CLI11 takes them last first
-  app.parse(arguments);  // parsed once already: it cannot fail now
+  parse_arguments(app, {command_line.begin() + 1, command_line.end()});  // parsed once already: it cannot fail now
   config.out = dir;
   return checkpoint;
 }
@@ -367,9 +367,8 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
   app.set_help_flag("-h,--help", "Print this help and exit");
   add_run_options(app, config, task);
   try {
-    std::vector<std::string> arguments(command_line.rbegin(), command_line.rend() - 1);  // CLI11 takes them last first
     app.name(command_line.front());
-    app.parse(arguments);
+    parse_arguments(app, {command_line.begin() + 1, command_line.end()});
     if (config.out.empty() && config.resume.empty()) throw CLI::RequiredError("--out");
   } catch (const CLI::CallForHelp&) {
     if (world.is_root()) std::cout << app.help();

@@ -1,6 +1,6 @@
 // The one error line of docs/cli.md, "Errors": at most 240 characters
 // whatever the input, control characters escaped so that a path or a cell
-// never splits or cuts it.
+// never splits or cuts it, and the unexpected arguments in their order.
 #include <gtest/gtest.h>
 
 #include "experiment/error_line.hpp"
@@ -98,6 +98,20 @@ TEST_F(ErrorLines, ControlCharactersInPathsAndCellsAreEscaped) {
   const fs::path broken = write_file("run\nfolder", "a file, not a folder");
   expect_error("--budget 10 --out '" + broken.string() + "'", "run\\nfolder is a regular file, not a folder");
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(ErrorLines, UnexpectedArgumentsAreListedInTheirOrder) {
+  const std::string out = " --out " + (dir_ / "run").string();
+  expect_error("--budget 10 first second third" + out,
+               "The following arguments were not expected: first second third");
+  const Result campaign =
+      run_command(std::string(SERENE_CAMPAIGN_BINARY) + " --budget 10 first second" + out);
+  EXPECT_EQ(campaign.exit_code, 2);
+  EXPECT_NE(campaign.err.find("not expected: first second"), std::string::npos) << campaign.err;
+  const Result run_flags = run_command(std::string(SERENE_CAMPAIGN_BINARY) + " --budget 10" + out + " -- one two");
+  EXPECT_EQ(run_flags.exit_code, 2);
+  EXPECT_NE(run_flags.err.find("not expected: one two"), std::string::npos) << run_flags.err;
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
 }
 
 }  // namespace

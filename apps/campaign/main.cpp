@@ -17,6 +17,7 @@
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/campaign_tally.hpp"
 #include "apps/campaign/task_registry.hpp"
+#include "experiment/command_line.hpp"
 #include "experiment/error_line.hpp"
 #include "experiment/rank_world.hpp"
 
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
   std::optional<CampaignLock> lock;  // rank 0's, held until the campaign ends
   const auto decide = [&]() -> nlohmann::json {
     try {
-      app.parse(own_argc, argv);
+      app.name(argv[0]);
+      parse_arguments(app, {argv + 1, argv + own_argc});
     } catch (const CLI::CallForHelp&) {
       if (world.is_root()) std::cout << app.help();
       return {{"exit", 0}};

@@ -1,5 +1,7 @@
 #include "apps/campaign/run_command.hpp"
 
+#include "experiment/command_line.hpp"
+
 namespace serene {
 
 CampaignRun campaign_run(const RunSpec& run, const std::string& folder, RunFolderState state,
@@ -28,9 +30,8 @@ void check_run_flags(const TaskBinding& task, const std::vector<std::string>& fl
   RunConfig config = default_run_config(task, RankWorld());
   CLI::App app;
   add_run_options(app, config, task);
-  std::vector<std::string> arguments(flags.rbegin(), flags.rend());  // CLI11 takes them last first
   try {
-    app.parse(arguments);
+    parse_arguments(app, flags);
     check_run_config(config);
     task.make_evaluator(TaskRuntime{1, config.episode_steps, config.search.seed, config.math}, config.own);
   } catch (const CLI::CallForHelp&) {

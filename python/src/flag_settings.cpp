@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "experiment/command_line.hpp"
+
 namespace serene {
 
 namespace {
@@ -44,9 +46,8 @@ void parse_flag_settings(CLI::App& app, const std::vector<std::string>& accepted
     }
     arguments.push_back(flag + "=" + value);  // one token: values may start with '-'
   }
-  std::reverse(arguments.begin(), arguments.end());  // CLI11 takes them last first
   try {
-    app.parse(arguments);
+    parse_arguments(app, arguments);
   } catch (const CLI::ParseError& error) {
     throw std::invalid_argument(owner + ": " + error.what());
   }
