@@ -41,7 +41,7 @@ TEST_F(CampaignBinary, BadFlagsGiveOneLineErrors) {
   expect_error("--budget 10 --algos ns,bogus" + to, "--algos: unknown name 'bogus'");
   expect_error("--budget hardmaze=10 --tasks redarm,hardmaze" + to, "no budget for task redarm");
   expect_error("--budget 10 --parallel threads" + to, "--parallel");
-  expect_error("--budget 10 --threads 0" + to, "--threads must be at least 1");
+  expect_error("--budget 10 --threads 0" + to, "--threads: must be a whole number in 1..256 (got 0)");
   expect_error("--budget 10" + to + " -- --seed 3", "--seed is set by the campaign itself");
   expect_error("--budget 10", "--out");
   EXPECT_FALSE(fs::exists(out("c")));
@@ -50,6 +50,17 @@ TEST_F(CampaignBinary, BadFlagsGiveOneLineErrors) {
   expect_error("--budget 10 --out " + dir_.string(), "holds no campaign.json");
   EXPECT_EQ(slurp(dir_ / "notes.txt"), "precious");
   EXPECT_FALSE(fs::exists(dir_ / "campaign.lock"));
+}
+
+// --threads has the runs' range: more would be capped without a word (runs
+// side by side) or fail every run after campaign.json is written (one run at a time).
+TEST_F(CampaignBinary, ThreadsOutsideTheRunsRangeAreRefusedBeforeAnythingIsWritten) {
+  for (const char* parallel : {"runs", "evaluations"}) {
+    expect_error("--tasks redarm --algos rnd --seeds 1 --budget 10 --threads 100000 --parallel " + std::string(parallel) +
+                     " --out " + out("c"),
+                 "--threads: must be a whole number in 1..256 (got 100000)");
+    EXPECT_FALSE(fs::exists(out("c"))) << parallel;
+  }
 }
 
 TEST_F(CampaignBinary, TinyCampaignWritesRunFoldersThenSkipsThemUntouched) {

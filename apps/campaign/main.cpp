@@ -5,12 +5,14 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
 #include <cstring>
 #include <iostream>
 #include <optional>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/whole_number.hpp"
 #include "apps/campaign/campaign_folder.hpp"
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/campaign_runner.hpp"
@@ -20,6 +22,7 @@
 #include "experiment/command_line.hpp"
 #include "experiment/error_line.hpp"
 #include "experiment/rank_world.hpp"
+#include "experiment/run_config.hpp"
 
 namespace {
 
@@ -71,7 +74,7 @@ int main(int argc, char** argv) {
 
   std::string out, tasks_text = joined(built_task_names()), algorithms_text = joined(algorithm_names());
   std::string seeds_text = "1-5", budget_text, parallel = "runs";
-  int threads = world.threads_per_rank();
+  int threads = std::min(world.threads_per_rank(), kMaxThreads);
   long checkpoint_every = 0;
   bool extend = false;
   CLI::App app{std::string(kProgram) +
@@ -90,8 +93,10 @@ int main(int argc, char** argv) {
                  "runs: runs side by side, one thread each; evaluations: one run at a time on all threads")
       ->check(CLI::IsMember({"runs", "evaluations"}))
       ->capture_default_str();
+  // The runs' own range: a run of --parallel evaluations takes them all.
   app.add_option("--threads", threads,
                  "Cores the campaign uses, per MPI rank (default: all cores, shared among the ranks of a node)")
+      ->transform(whole_number_in(1, kMaxThreads))
       ->capture_default_str();
   app.add_option("--checkpoint-every", checkpoint_every, "Passed to every run: a checkpoint every N evaluations (0: none)")
       ->capture_default_str();
@@ -120,7 +125,6 @@ int main(int argc, char** argv) {
       return refuse(error.what());
     }
     try {
-      if (threads < 1) throw std::invalid_argument("--threads must be at least 1");
       if (checkpoint_every < 0) throw std::invalid_argument("--checkpoint-every must not be negative");
       CampaignGrid grid;
       grid.tasks = parse_name_list("--tasks", tasks_text, built_task_names());
