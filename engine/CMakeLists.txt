@@ -8,6 +8,7 @@ add_library(serene_engine STATIC
   task_file.cpp
   network.cpp
   parallel.cpp
+  physical_memory.cpp
   random.cpp
   reward_areas.cpp
 )

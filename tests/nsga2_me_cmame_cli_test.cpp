@@ -99,6 +99,15 @@ TEST_F(RedarmBaselines, BadValuesAreOneLineErrors) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
 }
 
+// CMA-ME's sizes are each in range, but together they may need more memory
+// than there is: refused by name as bad input, not a bare std::bad_alloc.
+TEST_F(RedarmBaselines, CmaMeSizesThatCannotBeAllocatedAreRefusedByName) {
+  const std::string out = " --out " + (dir_ / "run").string();
+  expect_error("--algo cmame --cmame-emitters 1000000000 --budget 10" + out, "--cmame-emitters 1000000000");
+  expect_error("--algo cmame --cmame-population 2147483647 --budget 10" + out, "--cmame-population 2147483647");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
+}
+
 TEST_F(HardmazeBaselines, EachRunsAShortExperiment) {
   for (const std::string algo : {"nsga2", "me", "cmame"}) {
     const auto out = dir_ / algo;

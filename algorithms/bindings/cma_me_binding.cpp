@@ -1,9 +1,12 @@
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/bindings/named_option.hpp"
 #include "algorithms/bindings/whole_number.hpp"
 #include "algorithms/cma_me.hpp"
+#include "engine/physical_memory.hpp"
 
 namespace serene {
 
@@ -12,6 +15,25 @@ namespace {
 const NamedValues<CmaMeRanking> kRankings = {{"fontaine", CmaMeRanking::fontaine},
                                              {"released", CmaMeRanking::released},
                                              {"entered-first", CmaMeRanking::entered_first}};
+
+// CMA-ME holds every emitter's CMA-ES (its covariance and axes, n x n each,
+// and its lambda samples) and the batch of all their samples from the start:
+// sizes each in range may together need more memory than the machine has.
+void require_memory_for(const CmaMeSettings& cma_me, std::size_t genome_size) {
+  const double n = static_cast<double>(genome_size), lambda = cma_me.population;
+  const double bytes = 8.0 * cma_me.emitters * (2 * n * n + 2 * n * lambda + lambda);
+  const double machine = physical_memory_bytes();
+  if (machine == 0 || bytes <= machine) return;
+  const auto gigabytes = [](double amount) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g GB", amount / 1e9);
+    return std::string(text);
+  };
+  throw std::invalid_argument("--cmame-emitters " + std::to_string(cma_me.emitters) + " and --cmame-population " +
+                              std::to_string(cma_me.population) + " on " + std::to_string(genome_size) +
+                              " genes need " + gigabytes(bytes) + " of memory, more than this machine's " +
+                              gigabytes(machine));
+}
 
 }  // namespace
 
@@ -62,6 +84,7 @@ AlgorithmBinding cma_me_binding() {
     cma_me.ranking = value_named(kRankings, stored.at("ranking"), "ranking");
   };
   binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
+    require_memory_for(own.value<CmaMeSettings>(), genome_size);
     return std::unique_ptr<Algorithm>(
         new CmaMe(shared, own.value<MapElitesSettings>(), own.value<CmaMeSettings>(), genome_size));
   };

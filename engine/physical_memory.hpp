@@ -1,0 +1,11 @@
+#pragma once
+// The memory of the machine a process runs on, so that settings whose data
+// could never fit are refused by name before any of it is allocated (and
+// touched: an allocation that fails late has cost gigabytes and seconds).
+
+namespace serene {
+
+// In bytes (the kernel's count of physical pages); 0 if it cannot tell.
+double physical_memory_bytes();
+
+}  // namespace serene
