@@ -7,6 +7,7 @@ add_library(serene_experiment STATIC
   csv.cpp
   error_line.cpp
   evaluation_journal.cpp
+  exclusive_lock.cpp
   genome_file.cpp
   journal_evaluator.cpp
   metrics_log.cpp

@@ -1,5 +1,7 @@
 #include "experiment/output_dir.hpp"
 
+#include <fcntl.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -87,6 +89,13 @@ void prepare_output_dir(const std::string& path, bool overwrite) {
     throw std::runtime_error("cannot create --out folder " + path + ": " + error.message());
   }
   require_writable_folder(path, "--out folder " + path + " is not writable");
+}
+
+ExclusiveLock lock_run_folder(const std::string& path) {
+  ExclusiveLock lock(path, O_RDONLY | O_DIRECTORY);
+  if (lock.outcome() == ExclusiveLock::Outcome::held_elsewhere)
+    throw std::runtime_error("--out " + path + " is in use by another run; wait for it to end, or stop it");
+  return lock;
 }
 
 void remove_earlier_run(const std::string& dir) {

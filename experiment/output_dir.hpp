@@ -3,6 +3,8 @@
 // and the replacement of an earlier run by --overwrite (docs/cli.md, "Run folder").
 #include <string>
 
+#include "experiment/exclusive_lock.hpp"
+
 namespace serene {
 
 // Creates `path` (and its parents) if needed and proves it writable. Refuses
@@ -11,6 +13,13 @@ namespace serene {
 // is_run_file) is taken by anything but a regular file. Removes nothing.
 // Throws std::runtime_error.
 void prepare_output_dir(const std::string& path, bool overwrite);
+
+// The run's hold on its folder `path` (it exists), for as long as the run
+// lasts: a second run, a --resume or an --overwrite of it meanwhile would
+// race it for the files (and remove its temporaries). Throws
+// std::runtime_error "--out DIR is in use by another run" if a process holds
+// it. On a file system without locks on folders (NFS) the run goes on unlocked.
+ExclusiveLock lock_run_folder(const std::string& path);
 
 // The names a run writes into its folder: config.json, summary.json,
 // checkpoint.bin, every *.csv, and the temporaries of their atomic writes.

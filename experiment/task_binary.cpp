@@ -166,6 +166,7 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   }
   const json record = config_json(config, task, simulator.problem());
   const fs::path dir(config.out);
+  std::optional<ExclusiveLock> folder_lock;  // held until the run's last file is written
   if (resumed) {
     check_same_settings(*resumed, record, config.out);
     const bool config_file_kept = config_file_agrees(*resumed, config.out);
@@ -178,12 +179,14 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
       std::cout << program << ": " << config.out << " holds a finished run (summary.json); nothing to resume\n";
       return 0;
     }
+    folder_lock.emplace(as_usage_error([&] { return lock_run_folder(config.out); }));
     // Proves it writable, removes nothing.
     as_usage_error([&] { prepare_output_dir(config.out, /*overwrite=*/true); });
     remove_abandoned_temporaries(config.out);
     if (!config_file_kept) write_file_atomically((dir / "config.json").string(), record.dump(2) + "\n");
   } else {
     as_usage_error([&] { prepare_output_dir(config.out, config.overwrite); });
+    folder_lock.emplace(as_usage_error([&] { return lock_run_folder(config.out); }));
     // The commit point of --overwrite: the earlier run goes, this one's config.json replaces its.
     remove_earlier_run(config.out);
     write_file_atomically((dir / "config.json").string(), record.dump(2) + "\n");

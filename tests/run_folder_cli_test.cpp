@@ -118,6 +118,35 @@ TEST_F(RunFolderOutput, AReplacementKilledAtAnyMomentNeverMixesTwoRuns) {
   EXPECT_TRUE(saw_new_run);
 }
 
+// A run holds its folder while it runs: a --resume or an --overwrite beside
+// it is refused as in use (exit code 2), before it removes or writes
+// anything, rather than racing it for the folder's files.
+TEST_F(RunFolderOutput, AFolderInUseByARunIsRefused) {
+  const fs::path out = dir_ / "run";
+  const pid_t child = serene::testing::spawn_child(
+      SERENE_REDARM_BINARY, {"--algo", "ns", "--budget", "100000000", "--threads", "1", "--checkpoint-every", "200",
+                             "--out", out.string()});
+  ASSERT_GT(child, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(out / "checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const std::string in_use = "--out " + out.string() + " is in use by another run";
+  const std::string guard = "timeout -k 5 60 " + binary_ + " ";
+  for (const std::string& command : {"--resume " + out.string(), "--budget 10 --overwrite --out " + out.string()}) {
+    SCOPED_TRACE(command);
+    const Result refused = run_command(guard + command);
+    EXPECT_EQ(refused.exit_code, 2);
+    EXPECT_EQ(refused.err.rfind("serene_redarm: error: " + in_use, 0), 0u) << refused.err;
+  }
+  ASSERT_EQ(kill(child, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  // The kernel released the lock with the killed process.
+  const Result replaced = run("--algo ns --budget 10 --overwrite --out " + out.string());
+  EXPECT_EQ(replaced.exit_code, 0) << replaced.err;
+}
+
 TEST_F(RunFolderOutput, RefusesAnOutThatIsNeitherAFolderNorARegularFile) {
   const fs::path pipe = fifo("pipe");
   const fs::path link = dir_ / "link";
