@@ -4,6 +4,7 @@ add_library(serene_experiment STATIC
   batch_split.cpp
   checkpoint_file.cpp
   command_line.cpp
+  content_hash.cpp
   csv.cpp
   error_line.cpp
   evaluation_journal.cpp
@@ -17,6 +18,7 @@ add_library(serene_experiment STATIC
   run_config.cpp
   run_files.cpp
   run_metrics.cpp
+  settings_differences.cpp
   task_binary.cpp
   task_file_option.cpp
 )

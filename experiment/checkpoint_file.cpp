@@ -91,15 +91,7 @@ class Decoder {
 };
 
 std::uint64_t checksum(const std::string& bytes, std::size_t size) {
-  Hash64 hash;
-  std::size_t at = 0;
-  for (; at + 8 <= size; at += 8) {
-    std::uint64_t word = 0;
-    for (int b = 0; b < 8; ++b) word |= std::uint64_t(static_cast<unsigned char>(bytes[at + b])) << (8 * b);
-    hash.add(word);
-  }
-  for (; at < size; ++at) hash.add(static_cast<unsigned char>(bytes[at]));
-  return hash.value();
+  return hash_bytes(std::string_view(bytes).substr(0, size));
 }
 
 // bd_dims doubles, the reward, the area.

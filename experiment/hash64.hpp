@@ -2,6 +2,7 @@
 // A small, fast, non-cryptographic 64-bit hash of a stream of 64-bit words:
 // it tells a checkpoint's genomes and bytes from others, not from an attacker.
 #include <cstdint>
+#include <string_view>
 
 namespace serene {
 
@@ -24,5 +25,19 @@ class Hash64 {
   std::uint64_t state_ = 0x243F6A8885A308D3ull;
   std::uint64_t words_ = 0;
 };
+
+// The hash of a byte string: its bytes as little-endian words, the last few
+// one at a time.
+inline std::uint64_t hash_bytes(std::string_view bytes) {
+  Hash64 hash;
+  std::size_t at = 0;
+  for (; at + 8 <= bytes.size(); at += 8) {
+    std::uint64_t word = 0;
+    for (int b = 0; b < 8; ++b) word |= std::uint64_t(static_cast<unsigned char>(bytes[at + b])) << (8 * b);
+    hash.add(word);
+  }
+  for (; at < bytes.size(); ++at) hash.add(static_cast<unsigned char>(bytes[at]));
+  return hash.value();
+}
 
 }  // namespace serene

@@ -18,6 +18,7 @@
 #include "experiment/progress.hpp"
 #include "experiment/replay.hpp"
 #include "experiment/run_files.hpp"
+#include "experiment/settings_differences.hpp"
 
 namespace serene {
 
@@ -106,24 +107,6 @@ int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& eva
   return 0;
 }
 
-// "budget (checkpoint: 1000, now: 2000); ..." for every leaf setting that
-// differs; `now` names the other side.
-std::string settings_differences(const json& stored, const json& other, const std::string& now = "now") {
-  const json stored_leaves = stored.flatten(), now_leaves = other.flatten();
-  std::string differences;
-  const auto add = [&](const std::string& pointer, const json& from, const json& to) {
-    differences += (differences.empty() ? "" : "; ") + pointer.substr(1) + " (checkpoint: " +
-                   (from.is_null() ? "unset" : from.dump()) + ", " + now + ": " + (to.is_null() ? "unset" : to.dump()) +
-                   ")";
-  };
-  for (const auto& [pointer, value] : stored_leaves.items())
-    if (!now_leaves.contains(pointer) || now_leaves[pointer] != value)
-      add(pointer, value, now_leaves.contains(pointer) ? now_leaves[pointer] : json());
-  for (const auto& [pointer, value] : now_leaves.items())
-    if (!stored_leaves.contains(pointer)) add(pointer, json(), value);
-  return differences;
-}
-
 // The checkpoint's settings, as JSON.
 json stored_settings(const Checkpoint& checkpoint, const std::string& dir) {
   try {
@@ -136,7 +119,8 @@ json stored_settings(const Checkpoint& checkpoint, const std::string& dir) {
 // Refuses to resume a run whose settings (flags given now, or this build's
 // defaults) differ from those the checkpoint was written with.
 void check_same_settings(const Checkpoint& checkpoint, const json& config, const std::string& dir) {
-  const std::string differences = settings_differences(stored_settings(checkpoint, dir), result_settings(config));
+  const std::string differences =
+      settings_differences(stored_settings(checkpoint, dir), result_settings(config), "checkpoint", "now");
   if (!differences.empty()) throw UsageError("--resume " + dir + ": settings differ from the checkpoint's: " + differences);
 }
 
@@ -149,7 +133,7 @@ bool config_file_agrees(const Checkpoint& checkpoint, const std::string& dir) {
   const json file = in ? json::parse(in, nullptr, false) : json();
   if (!file.is_object()) return false;
   const std::string differences =
-      settings_differences(stored_settings(checkpoint, dir), result_settings(file), "config.json");
+      settings_differences(stored_settings(checkpoint, dir), result_settings(file), "checkpoint", "config.json");
   if (!differences.empty())
     throw UsageError("--resume " + dir + ": config.json disagrees with the checkpoint: " + differences);
   return true;

@@ -109,5 +109,23 @@ TEST_F(HardmazeMaps, RefusesAMapTheSimulatorWouldRunWrongly) {
   expect_refused_map("comment.pbm", header + "# late\n" + shipped_raster(), "a comment between");
 }
 
+// A resumed run reads its map again, by its path: one edited since the run
+// started would finish it on another maze. The run records the map's content
+// hash, and a resume refuses a map that no longer has it.
+TEST_F(HardmazeMaps, AResumeRefusesAMapEditedSinceTheRunStarted) {
+  const std::string header = "P4\n200 200\n";
+  const fs::path map = write_file("maze.pbm", header + shipped_raster()), out = dir_ / "run";
+  const std::string first = "--algo ns --budget 300 --checkpoint-every 200 --episode-steps 50 --map " + map.string();
+  ASSERT_EQ(run(first + " --out " + out.string()).exit_code, 0);
+  fs::remove(out / "summary.json");  // as if killed after its checkpoint
+  std::string edited = shipped_raster();
+  edited[100 * 25 + 12] = '\xFF';  // a wall of 8 pixels in the middle of the maze
+  write_file("maze.pbm", header + edited);
+  expect_error("--resume " + out.string(), "task_settings/map_hash");
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  write_file("maze.pbm", header + shipped_raster());
+  EXPECT_EQ(run("--resume " + out.string()).exit_code, 0);
+}
+
 }  // namespace
 }  // namespace serene::hardmaze

@@ -237,5 +237,25 @@ TEST_F(HardmazeTaskFileBinary, ANumberAtTheDoubleLimitsIsAOneLineError) {
   EXPECT_FALSE(fs::exists(dir_ / "c"));
 }
 
+// A campaign reads its task file again for every run it starts: one whose
+// file changed since campaign.json recorded the task would hold runs of two
+// tasks under one record. Resumed or extended, it is refused, naming the change.
+TEST_F(HardmazeTaskFileBinary, ACampaignRefusesATaskFileChangedSinceItsRecord) {
+  const auto file = write_file("goal.json", R"({"reward_areas": [{"x": 150, "y": 450, "radius": 100}]})");
+  const std::string grid = std::string(SERENE_CAMPAIGN_BINARY) + " --tasks hardmaze --algos rnd --budget 20 --out " +
+                           (dir_ / "c").string();
+  const std::string flags = " -- --episode-steps 20 --task-file " + file.string();
+  ASSERT_EQ(run_command(grid + " --seeds 1" + flags).exit_code, 0);
+  write_file("goal.json", R"({"reward_areas": [{"x": 450, "y": 150, "radius": 100}]})");
+  for (const char* seeds : {" --seeds 1", " --seeds 1-2 --extend"}) {
+    const auto refused = run_command(grid + std::string(seeds) + flags);
+    EXPECT_EQ(refused.exit_code, 2) << seeds;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_NE(refused.err.find("campaign.json records other settings of task hardmaze"), std::string::npos)
+        << refused.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "c" / "hardmaze" / "rnd" / "seed_2"));
+}
+
 }  // namespace
 }  // namespace serene

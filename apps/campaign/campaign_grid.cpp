@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "experiment/settings_differences.hpp"
+
 namespace serene {
 
 namespace {
@@ -162,7 +164,8 @@ nlohmann::json grid_json(const CampaignGrid& grid) {
           {"algorithms", grid.algorithms},
           {"seeds", grid.seeds},
           {"budgets", grid.budgets},
-          {"run_arguments", grid.run_arguments}};
+          {"run_arguments", grid.run_arguments},
+          {"task_settings", grid.task_settings}};
 }
 
 CampaignGrid grid_from_json(const nlohmann::json& record) {
@@ -175,6 +178,7 @@ CampaignGrid grid_from_json(const nlohmann::json& record) {
     require_whole_numbers(record.at("budgets"), "budgets");
     record.at("budgets").get_to(grid.budgets);
     record.at("run_arguments").get_to(grid.run_arguments);
+    if (record.contains("task_settings")) record.at("task_settings").get_to(grid.task_settings);
     for (const std::string& task : grid.tasks)
       if (!grid.budgets.count(task)) throw std::invalid_argument("no budget for task " + task);
     return grid;
@@ -193,13 +197,21 @@ CampaignGrid reconcile(const CampaignGrid& recorded, const CampaignGrid& request
   if (recorded.run_arguments != requested.run_arguments)
     throw std::invalid_argument("campaign.json's run flags '" + join(recorded.run_arguments) +
                                 "' differ from the command's '" + join(requested.run_arguments) + "'");
+  for (const auto& [task, settings] : requested.task_settings) {
+    const auto found = recorded.task_settings.find(task);
+    if (found != recorded.task_settings.end() && found->second != settings)
+      throw std::invalid_argument("campaign.json records other settings of task " + task +
+                                  " than its files give now (use another --out): " +
+                                  settings_differences(found->second, settings, "campaign.json", "now"));
+  }
+  CampaignGrid merged = recorded;
+  for (const auto& [task, settings] : requested.task_settings) merged.task_settings.emplace(task, settings);
   const bool same = recorded.tasks == requested.tasks && recorded.algorithms == requested.algorithms &&
                     recorded.seeds == requested.seeds;
-  if (same) return recorded;
+  if (same) return merged;
   if (!extend)
     throw std::invalid_argument("campaign.json's grid (" + describe(recorded) + ") differs from the command's (" +
                                 describe(requested) + "); pass --extend to add runs to it");
-  CampaignGrid merged = recorded;
   merged.tasks = union_keeping_order(recorded.tasks, requested.tasks);
   merged.algorithms = union_keeping_order(recorded.algorithms, requested.algorithms);
   merged.seeds = union_keeping_order(recorded.seeds, requested.seeds);

@@ -17,6 +17,10 @@ struct CampaignGrid {
   std::vector<std::uint64_t> seeds;
   std::map<std::string, long> budgets;     // one per task of `tasks`
   std::vector<std::string> run_arguments;  // passed to every run, after "--"
+  // Each task's settings under the run flags, as its runs' config.json has
+  // them: the runs read a task file or a map again by its path, so a file
+  // changed since it was recorded would put runs of two tasks in one campaign.
+  std::map<std::string, nlohmann::json> task_settings;
 };
 
 // One run of the grid.
@@ -54,7 +58,9 @@ CampaignGrid grid_from_json(const nlohmann::json& record);
 // The grid a campaign folder runs, given the one recorded in campaign.json and
 // the one the command asks for. They must agree; with `extend`, the command
 // may add tasks, algorithms or seeds (the result is the union, recorded
-// order first), but budgets of recorded tasks and the run flags still must.
+// order first), but budgets and task settings of recorded tasks and the run
+// flags still must. A record from before task settings were kept takes the
+// command's.
 CampaignGrid reconcile(const CampaignGrid& recorded, const CampaignGrid& requested, bool extend);
 
 }  // namespace serene

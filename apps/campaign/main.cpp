@@ -132,7 +132,8 @@ int main(int argc, char** argv) {
       grid.seeds = parse_seeds(seeds_text);
       grid.budgets = parse_budgets(budget_text, grid.tasks, known_task_names());
       check_run_arguments(run_flags);
-      for (const std::string& task : grid.tasks) check_run_flags(make_task_binding(task), run_flags);
+      for (const std::string& task : grid.tasks)
+        grid.task_settings[task] = check_run_flags(make_task_binding(task), run_flags);
       grid.run_arguments = run_flags;
       if (world.is_root()) {
         OpenedCampaign opened = open_campaign_folder(out, grid, extend);

@@ -26,7 +26,7 @@ CampaignRun campaign_run(const RunSpec& run, const std::string& folder, RunFolde
   return result;
 }
 
-void check_run_flags(const TaskBinding& task, const std::vector<std::string>& flags) {
+nlohmann::json check_run_flags(const TaskBinding& task, const std::vector<std::string>& flags) {
   RunConfig config = default_run_config(task, RankWorld());
   CLI::App app;
   add_run_options(app, config, task);
@@ -34,6 +34,7 @@ void check_run_flags(const TaskBinding& task, const std::vector<std::string>& fl
     parse_arguments(app, flags);
     check_run_config(config);
     task.make_evaluator(TaskRuntime{1, config.episode_steps, config.search.seed, config.math}, config.own);
+    return task.describe(config.own);
   } catch (const CLI::CallForHelp&) {
     throw std::invalid_argument("run flags after --: --help is not a run flag");
   } catch (const std::exception& refused) {

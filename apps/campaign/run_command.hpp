@@ -32,7 +32,9 @@ CampaignRun campaign_run(const RunSpec& run, const std::string& folder, RunFolde
 // parsed as serene_<task> parses them, checked, and the task's evaluator
 // built (a --map or --model that cannot be read), before campaign.json
 // records them. Throws std::invalid_argument naming the flag and the task.
-void check_run_flags(const TaskBinding& task, const std::vector<std::string>& flags);
+// Returns the task's settings under them, as each run's config.json will
+// record them (a task file's task, a map's content hash).
+nlohmann::json check_run_flags(const TaskBinding& task, const std::vector<std::string>& flags);
 
 // run_task() on it, as serene_<task> would run it; returns its exit code.
 int run_in_process(const TaskBinding& task, const CampaignRun& run);

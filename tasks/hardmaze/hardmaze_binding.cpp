@@ -1,5 +1,8 @@
 #include "tasks/hardmaze/hardmaze_binding.hpp"
 
+#include <filesystem>
+
+#include "experiment/content_hash.hpp"
 #include "experiment/task_file_option.hpp"
 #include "tasks/hardmaze/hardmaze_evaluator.hpp"
 #include "tasks/hardmaze/hardmaze_task.hpp"
@@ -16,6 +19,15 @@ struct HardmazeFlags {
 
   const std::string& map() const { return task.map.empty() ? map_path : task.map; }
 };
+
+// A map of one's own is read again, by its path, by --resume and by each run
+// of a campaign: config.json records its content hash, so that a change since
+// is a difference of settings (refused) rather than a run on two mazes. The
+// shipped map is the build's, and its runs' config.json stays as it was.
+bool is_shipped_map(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::equivalent(path, hardmaze::default_map_path(), error);
+}
 
 }  // namespace
 
@@ -39,6 +51,7 @@ TaskBinding hardmaze_binding() {
     nlohmann::json settings{{"map", flags.map()},
                             {"world_size", flags.task.world_size},
                             {"reward_areas", reward_areas_json(flags.task.reward_areas, 0.0, flags.task.world_size)}};
+    if (!is_shipped_map(flags.map())) settings["map_hash"] = content_hash(flags.map());
     // The whole task, so --resume and serene_campaign rebuild it without the file.
     if (!flags.task_file.empty())
       settings["task_file"] = {{"path", flags.task_file}, {"task", hardmaze::hardmaze_task_json(flags.task)}};
