@@ -14,4 +14,6 @@ RewardOutcome score_point(const std::vector<RewardArea>& areas, double x, double
   return {0.0, -1};
 }
 
+bool is_possible_reward(double reward, int area) { return reward >= 0 && reward <= 1 && (area != -1 || reward == 0); }
+
 }  // namespace serene

@@ -19,4 +19,9 @@ struct RewardOutcome {
 
 RewardOutcome score_point(const std::vector<RewardArea>& areas, double x, double y);
 
+// Whether the rule above can give `reward` in `area` (an area of the list or
+// -1): a reward in [0, 1], and 0 outside every area. Outcomes from outside
+// (a checkpoint, a Python tell) are held to it: the metrics trust them.
+bool is_possible_reward(double reward, int area);
+
 }  // namespace serene

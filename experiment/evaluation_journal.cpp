@@ -71,7 +71,7 @@ void check_journal_outcomes(const EvaluationJournal& journal, const ProblemInfo&
     if (area < -1 || area >= problem.reward_areas)
       refuse(evaluation + "area " + std::to_string(area) + "; this task has " + std::to_string(problem.reward_areas) +
              " reward areas (-1: none)");
-    if (!(reward >= 0 && reward <= 1) || (area == -1 && reward != 0))
+    if (!is_possible_reward(reward, area))
       refuse(evaluation + "reward " + format_exact(reward) + " in area " + std::to_string(area));
   }
 }

@@ -3,6 +3,8 @@ from typing import Dict, Iterable, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
+from serene._arguments import INT32_MAX, INT64_MAX, whole_number
+
 
 class Problem:
     """What an algorithm may know of its task: never which task it is.
@@ -14,9 +16,9 @@ class Problem:
     """
 
     def __init__(self, genome_size: int, bd_bounds: Iterable[Tuple[float, float]], reward_areas: int = 0):
-        self.genome_size = int(genome_size)
+        self.genome_size = whole_number("genome_size", genome_size, 1, INT64_MAX)
         self.bd_bounds: Tuple[Tuple[float, float], ...] = tuple((float(lo), float(hi)) for lo, hi in bd_bounds)
-        self.reward_areas = int(reward_areas)
+        self.reward_areas = whole_number("reward_areas", reward_areas, 0, INT32_MAX)
 
     @property
     def bd_dims(self) -> int:

@@ -34,11 +34,17 @@ def pandas_or_none(frames: Optional[bool]) -> Any:
     return pandas
 
 
-def parse_table(text: str, frames: Optional[bool] = None) -> Any:
+def parse_table(text: str, frames: Optional[bool] = None, source: str = "the table") -> Any:
     """A CSV table with a header row: {column: array} (whole numbers int64, reals
-    float64 read exactly, other text as objects), or a DataFrame with pandas."""
-    rows = list(csv.reader(io.StringIO(text)))
-    header, body = (rows[0], rows[1:]) if rows else ([], [])
+    float64 read exactly, other text as objects), or a DataFrame with pandas.
+    A row with another number of cells than the header is a ValueError naming
+    ``source`` (the file) and its line."""
+    reader = csv.reader(io.StringIO(text))
+    header, body = next(reader, []), []
+    for row in reader:
+        if len(row) != len(header):
+            raise ValueError("%s:%d: %d cells, where the header has %d" % (source, reader.line_num, len(row), len(header)))
+        body.append(row)
     table: Dict[str, np.ndarray] = {name: _column([row[c] for row in body]) for c, name in enumerate(header)}
     pandas = pandas_or_none(frames)
     return pandas.DataFrame(table) if pandas else table

@@ -18,6 +18,7 @@ from typing import Any, Callable, Dict, Optional, Tuple, Union
 import numpy as np
 
 from serene import _core
+from serene._arguments import INT64_MAX, UINT64_MAX, whole_number
 from serene._seam import Evaluations, Problem
 from serene._tables import archive_key, parse_table
 
@@ -55,8 +56,9 @@ class Algorithm:
         problem = getattr(problem, "problem", problem)
         if not isinstance(problem, Problem):
             raise ValueError("problem must be a serene.Problem or a task (got %s)" % type(problem).__name__)
-        if seed < 0:
-            raise ValueError("seed must not be negative")
+        seed = whole_number("seed", seed, 0, UINT64_MAX)
+        budget = whole_number("budget", budget, 1, INT64_MAX)
+        metrics_every = whole_number("metrics_every", metrics_every, 1, INT64_MAX)
         self.problem = problem
         self._run = _core.Run(self.name, list(self.borrows), problem.genome_size, list(problem.bd_bounds), problem.reward_areas,
                               seed, budget, metrics_every, settings)

@@ -31,6 +31,10 @@ def _read_text(path: str) -> str:
         return file.read()
 
 
+def _read_table(path: str, frames: Optional[bool]) -> Any:
+    return parse_table(_read_text(path), frames, source=path)
+
+
 def load_run(folder: str, frames: Optional[bool] = None) -> Run:
     """The run in ``folder``; frames: True for DataFrames (needs pandas), False
     for NumPy columns, None (default) for DataFrames only where pandas is installed."""
@@ -40,13 +44,13 @@ def load_run(folder: str, frames: Optional[bool] = None) -> Run:
     config = json.loads(_read_text(config_path))
     summary_path = os.path.join(folder, "summary.json")
     summary = json.loads(_read_text(summary_path)) if os.path.exists(summary_path) else None
-    metrics = parse_table(_read_text(os.path.join(folder, "metrics.csv")), frames)
+    metrics = _read_table(os.path.join(folder, "metrics.csv"), frames)
     archives, tables = {}, {}
     for name in sorted(os.listdir(folder)):
         stem, extension = os.path.splitext(name)
         if extension != ".csv" or stem == "metrics":
             continue
-        table = parse_table(_read_text(os.path.join(folder, name)), frames)
+        table = _read_table(os.path.join(folder, name), frames)
         if stem.endswith("_archive"):
             archives[archive_key(stem)] = table
         else:

@@ -14,6 +14,7 @@ from typing import Any, Dict, List, Optional
 import numpy as np
 
 from serene import _core
+from serene._arguments import INT32_MAX, UINT64_MAX, text, whole_number
 from serene._seam import Evaluations, Problem
 
 
@@ -24,13 +25,12 @@ class Task:
 
     def __init__(self, *, threads: Optional[int] = None, episode_steps: Optional[int] = None,
                  seed: int = _core.default_seed, math: str = "exact", **settings: Any):
-        if seed < 0:
-            raise ValueError("seed must not be negative")
-        if episode_steps is not None and episode_steps < 1:
-            raise ValueError("episode_steps must be at least 1 (got %d)" % episode_steps)
-        self.threads = threads if threads is not None else min(os.cpu_count() or 1, _core.max_threads)
+        seed = whole_number("seed", seed, 0, UINT64_MAX)
+        steps = 0 if episode_steps is None else whole_number("episode_steps", episode_steps, 1, INT32_MAX)
+        self.threads = (min(os.cpu_count() or 1, _core.max_threads) if threads is None
+                        else whole_number("threads", threads, 1, _core.max_threads))
         given = {key: value for key, value in settings.items() if value is not None}
-        self._task = _core.Task(self.name, self.threads, episode_steps or 0, seed, math, given)
+        self._task = _core.Task(self.name, self.threads, steps, seed, text("math", math), given)
         genome_size, bd_bounds, reward_areas = self._task.problem
         self.problem = Problem(genome_size, bd_bounds, reward_areas)
 
@@ -50,7 +50,8 @@ class Task:
         The GIL is released while the batch is simulated. ValueError for a bad
         shape, dtype or a non-finite gene.
         """
-        arrays = self._task.evaluate(genomes, self.threads if threads is None else threads)
+        threads = self.threads if threads is None else whole_number("threads", threads, 1, _core.max_threads)
+        arrays = self._task.evaluate(genomes, threads)
         return Evaluations(arrays["bd"], arrays["reward"], arrays["area"], arrays["extra"])
 
     __call__ = evaluate

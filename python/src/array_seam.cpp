@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "experiment/csv.hpp"
+
 namespace serene {
 
 namespace {
@@ -140,16 +142,28 @@ Evaluations evaluations_from_arrays(const py::handle& bd, const py::handle& rewa
                           std::to_string(rewards.shape(0)) + " and " + std::to_string(areas.shape(0)) + ")");
   check_finite(bds, "bd", problem.bd_dims());
   check_finite(rewards, "reward", 1);
-  const auto area_values = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(areas);
+  constexpr int kRowMajor = py::array::c_style | py::array::forcecast;
+  const auto area_values = py::array_t<std::int64_t, kRowMajor>::ensure(areas);
+  // An unsigned area past int64 (2^64 - 1) would wrap to -1: it is read unsigned.
+  const bool is_unsigned = areas.dtype().kind() == 'u';
+  const auto unsigned_values = is_unsigned ? py::array_t<std::uint64_t, kRowMajor>::ensure(areas)
+                                           : py::array_t<std::uint64_t, kRowMajor>();
   Evaluations outcomes;
   outcomes.bd_dims = problem.bd_dims();
   outcomes.resize(static_cast<std::size_t>(n), 0);
   for (py::ssize_t i = 0; i < n; ++i) {
     const std::int64_t a = area_values.data()[i];
-    if (a < -1 || a >= problem.reward_areas)
+    const bool outside = is_unsigned ? unsigned_values.data()[i] >= static_cast<std::uint64_t>(problem.reward_areas)
+                                     : a < -1 || a >= problem.reward_areas;
+    if (outside)
       throw py::value_error("area must be -1 (none) or an area in 0.." + std::to_string(problem.reward_areas - 1) +
-                            " (row " + std::to_string(i) + " holds " + std::to_string(a) + ")");
+                            " (row " + std::to_string(i) + " holds " +
+                            (is_unsigned ? std::to_string(unsigned_values.data()[i]) : std::to_string(a)) + ")");
     outcomes.area[i] = static_cast<int>(a);
+    const double r = rewards.data()[i];
+    if (!is_possible_reward(r, outcomes.area[i]))
+      throw py::value_error("reward must be in [0, 1], and 0 where area is -1 (row " + std::to_string(i) + " holds " +
+                            format_exact(r) + " in area " + std::to_string(a) + ")");
   }
   std::memcpy(outcomes.bd.data(), bds.data(), bds.size() * sizeof(double));
   std::memcpy(outcomes.reward.data(), rewards.data(), rewards.size() * sizeof(double));

@@ -1,8 +1,11 @@
 #include "python/src/ask_tell_run.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace serene {
 
@@ -24,21 +27,40 @@ AskTellRun::AskTellRun(std::unique_ptr<Algorithm> algorithm, const ProblemInfo& 
 }
 
 AskTellRun::~AskTellRun() {
+  if (in_forked_child()) {
+    // Reachable from a static, so never destroyed: not even at exit.
+    static auto* const kept = new std::vector<std::unique_ptr<Rendezvous>>;
+    kept->push_back(std::move(rendezvous_));
+    return;
+  }
   {
-    const std::lock_guard<std::mutex> lock(mutex_);
+    const std::lock_guard<std::mutex> lock(rendezvous_->mutex);
     cancelled_ = true;
   }
-  changed_.notify_all();
-  if (thread_.joinable()) thread_.join();
+  rendezvous_->changed.notify_all();
+  if (rendezvous_->thread.joinable()) rendezvous_->thread.join();
+}
+
+bool AskTellRun::in_forked_child() const {
+  return rendezvous_->thread.joinable() && getpid() != rendezvous_->process;
+}
+
+void AskTellRun::require_threads_process() const {
+  if (in_forked_child())
+    throw std::runtime_error("this run's algorithm thread is in the process that started it (pid " +
+                             std::to_string(rendezvous_->process) +
+                             "), not in this child of fork(): start a new run here");
 }
 
 bool AskTellRun::done() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
+  require_threads_process();
+  const std::lock_guard<std::mutex> lock(rendezvous_->mutex);
   return state_ == State::finished;
 }
 
 void AskTellRun::require_between_batches() const {
-  const std::lock_guard<std::mutex> lock(mutex_);
+  require_threads_process();
+  const std::lock_guard<std::mutex> lock(rendezvous_->mutex);
   if (state_ == State::working)
     throw std::logic_error("the algorithm is still working on its next batch (ask() waits for it)");
 }
@@ -65,26 +87,28 @@ void AskTellRun::run_algorithm() {
     end = State::failed;
   }
   {
-    const std::lock_guard<std::mutex> lock(mutex_);
+    const std::lock_guard<std::mutex> lock(rendezvous_->mutex);
     state_ = end;
   }
-  changed_.notify_all();
+  rendezvous_->changed.notify_all();
 }
 
 void AskTellRun::hand_over(const GenomeMatrix& genomes, Evaluations& out) {
-  std::unique_lock<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(rendezvous_->mutex);
   if (cancelled_) throw RunCancelled();
   asked_ = &genomes;
+  handed_out_ = false;
   answer_ = &out;
   state_ = State::asking;
-  changed_.notify_all();
-  changed_.wait(lock, [&] { return state_ != State::asking || cancelled_; });
+  rendezvous_->changed.notify_all();
+  rendezvous_->changed.wait(lock, [&] { return state_ != State::asking || cancelled_; });
   if (cancelled_) throw RunCancelled();
 }
 
 void AskTellRun::wait_for_algorithm(std::unique_lock<std::mutex>& lock, const Poll& poll) {
   while (state_ == State::working) {
-    if (changed_.wait_for(lock, std::chrono::milliseconds(50), [&] { return state_ != State::working; })) break;
+    if (rendezvous_->changed.wait_for(lock, std::chrono::milliseconds(50), [&] { return state_ != State::working; }))
+      break;
     lock.unlock();
     poll();  // may throw: the lock is released, the run unchanged
     lock.lock();
@@ -93,27 +117,33 @@ void AskTellRun::wait_for_algorithm(std::unique_lock<std::mutex>& lock, const Po
 }
 
 const GenomeMatrix* AskTellRun::ask(const Poll& poll) {
-  std::unique_lock<std::mutex> lock(mutex_);
+  require_threads_process();
+  std::unique_lock<std::mutex> lock(rendezvous_->mutex);
   if (state_ == State::not_started) {
     state_ = State::working;
-    thread_ = std::thread([this] { run_algorithm(); });
+    rendezvous_->process = getpid();
+    rendezvous_->thread = std::thread([this] { run_algorithm(); });
   }
   wait_for_algorithm(lock, poll);
-  return state_ == State::asking ? asked_ : nullptr;
+  if (state_ != State::asking) return nullptr;
+  handed_out_ = true;
+  return asked_;
 }
 
 void AskTellRun::tell(Evaluations outcomes, const Poll& poll) {
-  std::unique_lock<std::mutex> lock(mutex_);
+  require_threads_process();
+  std::unique_lock<std::mutex> lock(rendezvous_->mutex);
   if (state_ == State::failed) std::rethrow_exception(error_);
-  if (state_ != State::asking)
+  if (state_ != State::asking || !handed_out_)
     throw std::invalid_argument(state_ == State::finished ? "tell(): the run is done, no batch is pending"
                                                           : "tell(): no batch is pending (ask() first)");
   if (outcomes.size() != asked_->rows())
     throw std::invalid_argument("tell(): " + std::to_string(outcomes.size()) + " evaluations for a batch of " +
                                 std::to_string(asked_->rows()) + " genomes");
   *answer_ = std::move(outcomes);
+  handed_out_ = false;
   state_ = State::working;
-  changed_.notify_all();
+  rendezvous_->changed.notify_all();
   wait_for_algorithm(lock, poll);
 }
 

@@ -8,6 +8,13 @@
 // At most one caller thread at a time (the Python module holds the GIL).
 // Destroying the run while the algorithm waits ends its thread: the pending
 // evaluation throws, Algorithm::run unwinds, the thread is joined.
+//
+// A child of fork() has a copy of the run but not its thread: every call
+// there throws std::runtime_error, and the child's destructor neither joins
+// that thread nor destroys what it waits on (a condition variable with a
+// waiter that will never wake would block its destruction for ever).
+#include <sys/types.h>
+
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -38,7 +45,8 @@ class AskTellRun {
   const GenomeMatrix* ask(const Poll& poll);
   // The outcomes of the batch asked, row for row; waits until the algorithm
   // asks for the next batch or ends. Throws std::invalid_argument, with the
-  // batch still pending, if none is or the row count differs.
+  // batch still pending, if none is, if it was not asked since the last tell
+  // (a second tell is not the next batch's), or if the row count differs.
   void tell(Evaluations outcomes, const Poll& poll);
 
   bool done() const;
@@ -64,8 +72,19 @@ class AskTellRun {
     AskTellRun& run_;
   };
 
+  // What the caller and the algorithm's thread meet on; a forked child keeps it, untouched, for ever.
+  struct Rendezvous {
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::thread thread;
+    pid_t process = 0;  // of the thread, once started
+  };
+
   void hand_over(const GenomeMatrix& genomes, Evaluations& out);
   void run_algorithm();
+  // Throws std::runtime_error in a child of fork() made once the thread started.
+  void require_threads_process() const;
+  bool in_forked_child() const;
   // Waits, polling, while the algorithm works; then rethrows its error if it failed.
   void wait_for_algorithm(std::unique_lock<std::mutex>& lock, const Poll& poll);
   void require_between_batches() const;
@@ -76,14 +95,13 @@ class AskTellRun {
   EvaluationBudget budget_;
   MetricsLog metrics_;
 
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
+  std::unique_ptr<Rendezvous> rendezvous_ = std::make_unique<Rendezvous>();
   State state_ = State::not_started;
   bool cancelled_ = false;
   const GenomeMatrix* asked_ = nullptr;
+  bool handed_out_ = false;  // ask() returned the pending batch since the last tell()
   Evaluations* answer_ = nullptr;
   std::exception_ptr error_;
-  std::thread thread_;
 };
 
 }  // namespace serene

@@ -1,6 +1,8 @@
 """Shared helpers: the task binaries of the build tree under test, and random genomes."""
 import os
 import subprocess
+import sys
+import textwrap
 
 import numpy as np
 import pytest
@@ -24,6 +26,12 @@ def run_binary(task_name, *arguments):
     result = subprocess.run(command, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, "%s failed: %s" % (" ".join(command), result.stderr)
     return result
+
+
+def run_python(code, timeout=120):
+    """Runs code in a fresh interpreter (a deadlock or std::terminate must not take the tests down)."""
+    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True,
+                          timeout=timeout)
 
 
 def flags_of(settings):

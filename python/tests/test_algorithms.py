@@ -1,11 +1,9 @@
 """serene.algorithms: ask/tell runs that are the CLI's runs, checked tells, clean ends."""
-import subprocess
-import sys
-import textwrap
+import re
 
 import numpy as np
 import pytest
-from conftest import flags_of, run_binary
+from conftest import flags_of, run_binary, run_python
 
 import serene
 from serene import algorithms
@@ -132,7 +130,7 @@ def test_settings_are_checked_by_the_algorithms_flags():
         algorithms.CmaMe(POINT, cmame_ranking="best")
     with pytest.raises(ValueError, match="must be a number or a name"):
         algorithms.MapElites(POINT, me_batch=[1])
-    with pytest.raises(ValueError, match="budget must be positive"):
+    with pytest.raises(ValueError, match=re.escape("budget must be in 1..9223372036854775807 (got 0)")):
         algorithms.RandomSearch(POINT, budget=0)
     assert algorithms.Serene(POINT, chunk_size=600, sigma=0.25).settings["serene"]["chunk"] == 600
 
@@ -200,6 +198,58 @@ def test_bad_tells_are_value_errors_and_leave_the_batch_pending():
         search.tell(good)
 
 
+def test_a_second_tell_without_an_ask_is_refused_not_taken_as_the_next_batch():
+    search = algorithms.NoveltySearch(POINT, seed=1, budget=600)
+    first = search.ask()
+    search.tell(point_robot(first))
+    with pytest.raises(ValueError, match=re.escape("tell(): no batch is pending (ask() first)")):
+        search.tell(point_robot(first))
+    search.run(point_robot)
+    reference = algorithms.NoveltySearch(POINT, seed=1, budget=600).run(point_robot)
+    assert np.array_equal(search.archives["novelty"].genomes, reference.archives["novelty"].genomes)
+
+
+@pytest.mark.parametrize("reward, area, dtype", [
+    (5.0, 0, np.int64), (-1.0, 0, np.int64), (1e308, 1, np.int64), (0.5, -1, np.int64), (0.0, 2**64 - 1, np.uint64),
+])
+def test_a_tell_of_an_outcome_no_evaluation_gives_is_refused(reward, area, dtype):
+    """Rewards are in [0, 1], and 0 outside every area (-1); an area is one of the problem's."""
+    search = algorithms.NoveltySearch(POINT, seed=1, budget=400)
+    genomes = search.ask()
+    good = point_robot(genomes)
+    rewards, areas = good.reward.copy(), np.maximum(good.area, 0 if dtype is np.uint64 else -1).astype(dtype)
+    rewards[3], areas[3] = reward, area
+    with pytest.raises(ValueError, match="row 3"):
+        search.tell(serene.Evaluations(good.bd, rewards, areas))
+    assert np.array_equal(search.ask(), genomes), "the batch is still the one pending"
+
+
+def test_arguments_of_the_wrong_type_or_range_are_one_line_errors():
+    refused = [
+        lambda: algorithms.NoveltySearch(POINT, budget="many"),
+        lambda: algorithms.NoveltySearch(POINT, seed=1.5),
+        lambda: algorithms.NoveltySearch(POINT, seed=2**64),
+        lambda: algorithms.NoveltySearch(POINT, budget=2**70),
+        lambda: algorithms.NoveltySearch(POINT, metrics_every=None),
+        lambda: algorithms.NoveltySearch(serene.Problem(genome_size=4.5, bd_bounds=[(0, 1), (0, 1)])),
+        lambda: serene.tasks.RedundantArm(threads="2"),
+        lambda: serene.tasks.RedundantArm(episode_steps=2.5),
+        lambda: serene.tasks.RedundantArm(threads=1).evaluate(np.zeros((1, 228)), threads="x"),
+        lambda: serene.tasks.RedundantArm(math=1),
+    ]
+    for make in refused:
+        with pytest.raises((TypeError, ValueError)) as raised:
+            make()
+        assert "\n" not in str(raised.value), str(raised.value)
+
+
+def test_empty_archives_and_batches_cross_as_empty_arrays():
+    elites = algorithms.MapElites(POINT, budget=500).archives["elites"]
+    assert elites.genomes.shape == (0, 4) and elites.bd.shape == (0, 2) and elites.reward.shape == (0,)
+    outcomes = serene.tasks.RedundantArm(threads=1).evaluate(np.zeros((0, 228)))
+    assert outcomes.bd.shape == (0, 2) and len(outcomes) == 0
+
+
 def test_archives_and_metrics_between_batches():
     search = algorithms.MapElites(POINT, seed=3, budget=500, me_initial=100, me_batch=50)
     assert search.metrics["evaluations"] == 0 and len(search.archives["elites"]) == 0
@@ -209,11 +259,6 @@ def test_archives_and_metrics_between_batches():
     # The grid as it stands after the told batch, not only once the run ends.
     elites = search.archives["elites"]
     assert 0 < len(elites) <= 100 and set(elites.evaluation) <= set(range(100))
-
-
-def run_python(code):
-    """Runs code in a fresh interpreter (a deadlock or std::terminate must not take the tests down)."""
-    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=120)
 
 
 def test_destroying_a_run_at_any_point_ends_its_thread_cleanly():
@@ -236,6 +281,35 @@ def test_destroying_a_run_at_any_point_ends_its_thread_cleanly():
         print("clean")
     """)
     assert result.returncode == 0 and result.stdout.strip() == "clean", result.stderr
+
+
+def test_a_forked_child_is_refused_the_run_and_exits_without_waiting_for_its_thread():
+    """The algorithm's thread is not in a child of os.fork(): the child can
+    neither go on with the run nor join that thread; the parent goes on."""
+    result = run_python("""
+        import os, numpy as np, serene
+        from serene import algorithms
+        problem = serene.Problem(genome_size=4, bd_bounds=[(-1, 1), (-1, 1)], reward_areas=0)
+        def evaluate(g):
+            return serene.Evaluations(np.tanh(g[:, :2]), np.zeros(len(g)), np.full(len(g), -1))
+        search = algorithms.NoveltySearch(problem, seed=2, budget=1000)
+        genomes = search.ask()
+        child = os.fork()
+        if child == 0:
+            try:
+                search.tell(evaluate(genomes))
+                print("child told")
+            except RuntimeError as error:
+                print("child refused:", error)
+            raise SystemExit(0)  # the interpreter's exit destroys the run
+        _, status = os.waitpid(child, 0)
+        search.run(evaluate)
+        print("parent", search.done, os.waitstatus_to_exitcode(status))
+    """, timeout=60)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[-1] == "parent True 0", result.stdout
+    assert lines[0].startswith("child refused: ") and "fork" in lines[0], result.stdout
 
 
 def test_an_exception_in_the_evaluating_callable_leaves_the_run_usable():

@@ -1,5 +1,6 @@
 """serene.results.load_run: a run folder's tables as the binaries wrote them."""
 import os
+import re
 
 import numpy as np
 import pytest
@@ -36,3 +37,12 @@ def test_tables_are_dataframes_where_pandas_is_installed(tmp_path):
     run_binary("redarm", "--algo", "rnd", "--budget", 200, "--out", tmp_path / "run", "--quiet")
     run = load_run(str(tmp_path / "run"))
     assert isinstance(run.metrics, pandas.DataFrame) and isinstance(run.archives["novelty"], pandas.DataFrame)
+
+
+def test_a_ragged_table_is_a_value_error_naming_its_file_and_line(tmp_path):
+    folder = tmp_path / "run"
+    run_binary("redarm", "--algo", "rnd", "--budget", 200, "--metrics-every", 100, "--out", folder, "--quiet")
+    metrics = folder / "metrics.csv"
+    metrics.write_text(metrics.read_text() + "300,0.5\n")
+    with pytest.raises(ValueError, match=re.escape(str(metrics)) + ":4: "):
+        load_run(str(folder), frames=False)

@@ -5,7 +5,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import random_genomes, requires_task, run_binary
+from conftest import random_genomes, requires_task, run_binary, run_python
 
 import serene
 from serene._tables import parse_table
@@ -104,7 +104,7 @@ def test_bad_settings_are_a_value_error_naming_them():
         serene.tasks.RedundantArm(threads=1).evaluate(np.zeros((1, 228)), threads=300)
     with pytest.raises(ValueError, match=re.escape("unknown math 'quick' (expected exact, fast)")):
         serene.tasks.HardMaze(math="quick")
-    with pytest.raises(ValueError, match="episode_steps must be at least 1"):
+    with pytest.raises(ValueError, match=re.escape("episode_steps must be in 1..2147483647 (got 0)")):
         serene.tasks.RedundantArm(episode_steps=0)
     with pytest.raises(ValueError, match="cannot|open|read"):
         serene.tasks.HardMaze(map="/nonexistent/maze.pbm")
@@ -115,6 +115,22 @@ def test_a_task_file_number_at_the_double_limits_is_a_value_error_naming_it(tmp_
     path.write_text('{"world_size": 1e-310}')
     with pytest.raises(ValueError, match=re.escape("world_size: must be in [24, 6000], got 1e-310")):
         serene.tasks.HardMaze(task_file=str(path))
+
+
+def test_a_forked_child_evaluates_with_its_parents_task():
+    """libgomp's threads are not in a child of os.fork() (multiprocessing's
+    default): there a batch runs on the calling thread, with the same outcomes."""
+    result = run_python("""
+        import os, numpy as np, serene
+        arm = serene.tasks.RedundantArm(threads=2)
+        genomes = np.random.default_rng(1).uniform(-1, 1, size=(64, 228))
+        parent = arm.evaluate(genomes)
+        child = os.fork()
+        if child == 0:
+            os._exit(0 if np.array_equal(arm.evaluate(genomes).bd, parent.bd) else 1)
+        print(os.waitstatus_to_exitcode(os.waitpid(child, 0)[1]))
+    """, timeout=60)
+    assert result.returncode == 0 and result.stdout.strip() == "0", result.stdout + result.stderr
 
 
 def test_simulation_releases_the_gil(arm):
