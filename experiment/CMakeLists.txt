@@ -3,8 +3,12 @@ add_library(serene_experiment STATIC
   atomic_file.cpp
   batch_split.cpp
   checkpoint_file.cpp
+  command_line.cpp
+  content_hash.cpp
   csv.cpp
+  error_line.cpp
   evaluation_journal.cpp
+  exclusive_lock.cpp
   genome_file.cpp
   journal_evaluator.cpp
   metrics_log.cpp
@@ -14,6 +18,7 @@ add_library(serene_experiment STATIC
   run_config.cpp
   run_files.cpp
   run_metrics.cpp
+  settings_differences.cpp
   task_binary.cpp
   task_file_option.cpp
 )

@@ -9,13 +9,16 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "experiment/atomic_file.hpp"
 #include "experiment/checkpoint_file.hpp"
+#include "experiment/command_line.hpp"
 #include "experiment/csv.hpp"
+#include "experiment/error_line.hpp"
 #include "experiment/journal_evaluator.hpp"
 #include "experiment/metrics_log.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/progress.hpp"
 #include "experiment/replay.hpp"
 #include "experiment/run_files.hpp"
+#include "experiment/settings_differences.hpp"
 
 namespace serene {
 
@@ -104,24 +107,6 @@ int replay(const RunConfig& config, const TaskBinding& task, BatchEvaluator& eva
   return 0;
 }
 
-// "budget (checkpoint: 1000, now: 2000); ..." for every leaf setting that
-// differs; `now` names the other side.
-std::string settings_differences(const json& stored, const json& other, const std::string& now = "now") {
-  const json stored_leaves = stored.flatten(), now_leaves = other.flatten();
-  std::string differences;
-  const auto add = [&](const std::string& pointer, const json& from, const json& to) {
-    differences += (differences.empty() ? "" : "; ") + pointer.substr(1) + " (checkpoint: " +
-                   (from.is_null() ? "unset" : from.dump()) + ", " + now + ": " + (to.is_null() ? "unset" : to.dump()) +
-                   ")";
-  };
-  for (const auto& [pointer, value] : stored_leaves.items())
-    if (!now_leaves.contains(pointer) || now_leaves[pointer] != value)
-      add(pointer, value, now_leaves.contains(pointer) ? now_leaves[pointer] : json());
-  for (const auto& [pointer, value] : now_leaves.items())
-    if (!stored_leaves.contains(pointer)) add(pointer, json(), value);
-  return differences;
-}
-
 // The checkpoint's settings, as JSON.
 json stored_settings(const Checkpoint& checkpoint, const std::string& dir) {
   try {
@@ -134,7 +119,8 @@ json stored_settings(const Checkpoint& checkpoint, const std::string& dir) {
 // Refuses to resume a run whose settings (flags given now, or this build's
 // defaults) differ from those the checkpoint was written with.
 void check_same_settings(const Checkpoint& checkpoint, const json& config, const std::string& dir) {
-  const std::string differences = settings_differences(stored_settings(checkpoint, dir), result_settings(config));
+  const std::string differences =
+      settings_differences(stored_settings(checkpoint, dir), result_settings(config), "checkpoint", "now");
   if (!differences.empty()) throw UsageError("--resume " + dir + ": settings differ from the checkpoint's: " + differences);
 }
 
@@ -147,7 +133,7 @@ bool config_file_agrees(const Checkpoint& checkpoint, const std::string& dir) {
   const json file = in ? json::parse(in, nullptr, false) : json();
   if (!file.is_object()) return false;
   const std::string differences =
-      settings_differences(stored_settings(checkpoint, dir), result_settings(file), "config.json");
+      settings_differences(stored_settings(checkpoint, dir), result_settings(file), "checkpoint", "config.json");
   if (!differences.empty())
     throw UsageError("--resume " + dir + ": config.json disagrees with the checkpoint: " + differences);
   return true;
@@ -164,6 +150,7 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   }
   const json record = config_json(config, task, simulator.problem());
   const fs::path dir(config.out);
+  std::optional<ExclusiveLock> folder_lock;  // held until the run's last file is written
   if (resumed) {
     check_same_settings(*resumed, record, config.out);
     const bool config_file_kept = config_file_agrees(*resumed, config.out);
@@ -176,12 +163,14 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
       std::cout << program << ": " << config.out << " holds a finished run (summary.json); nothing to resume\n";
       return 0;
     }
+    folder_lock.emplace(as_usage_error([&] { return lock_run_folder(config.out); }));
     // Proves it writable, removes nothing.
     as_usage_error([&] { prepare_output_dir(config.out, /*overwrite=*/true); });
     remove_abandoned_temporaries(config.out);
     if (!config_file_kept) write_file_atomically((dir / "config.json").string(), record.dump(2) + "\n");
   } else {
     as_usage_error([&] { prepare_output_dir(config.out, config.overwrite); });
+    folder_lock.emplace(as_usage_error([&] { return lock_run_folder(config.out); }));
     // The commit point of --overwrite: the earlier run goes, this one's config.json replaces its.
     remove_earlier_run(config.out);
     write_file_atomically((dir / "config.json").string(), record.dump(2) + "\n");
@@ -329,8 +318,7 @@ Checkpoint prepare_resume(CLI::App& app, RunConfig& config, const TaskBinding& t
   } catch (const std::invalid_argument& bad) {
     throw UsageError(path + ": its settings do not fit this build: " + bad.what());
   }
-  std::vector<std::string> arguments(command_line.rbegin(), command_line.rend() - 1);  // CLI11 takes them last first
-  app.parse(arguments);  // parsed once already: it cannot fail now
+  parse_arguments(app, {command_line.begin() + 1, command_line.end()});  // parsed once already: it cannot fail now
   config.out = dir;
   return checkpoint;
 }
@@ -354,7 +342,7 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
       return 0;
     }
     if (!error.empty()) {
-      std::cerr << program << ": error: " << error << '\n';
+      std::cerr << error_line(program, error) << '\n';
       world.error_line_printed();
     }
     world.stop_workers();
@@ -366,9 +354,8 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
   app.set_help_flag("-h,--help", "Print this help and exit");
   add_run_options(app, config, task);
   try {
-    std::vector<std::string> arguments(command_line.rbegin(), command_line.rend() - 1);  // CLI11 takes them last first
     app.name(command_line.front());
-    app.parse(arguments);
+    parse_arguments(app, {command_line.begin() + 1, command_line.end()});
     if (config.out.empty() && config.resume.empty()) throw CLI::RequiredError("--out");
   } catch (const CLI::CallForHelp&) {
     if (world.is_root()) std::cout << app.help();

@@ -41,7 +41,7 @@ TEST_F(CampaignBinary, BadFlagsGiveOneLineErrors) {
   expect_error("--budget 10 --algos ns,bogus" + to, "--algos: unknown name 'bogus'");
   expect_error("--budget hardmaze=10 --tasks redarm,hardmaze" + to, "no budget for task redarm");
   expect_error("--budget 10 --parallel threads" + to, "--parallel");
-  expect_error("--budget 10 --threads 0" + to, "--threads must be at least 1");
+  expect_error("--budget 10 --threads 0" + to, "--threads: must be a whole number in 1..256 (got 0)");
   expect_error("--budget 10" + to + " -- --seed 3", "--seed is set by the campaign itself");
   expect_error("--budget 10", "--out");
   EXPECT_FALSE(fs::exists(out("c")));
@@ -50,6 +50,17 @@ TEST_F(CampaignBinary, BadFlagsGiveOneLineErrors) {
   expect_error("--budget 10 --out " + dir_.string(), "holds no campaign.json");
   EXPECT_EQ(slurp(dir_ / "notes.txt"), "precious");
   EXPECT_FALSE(fs::exists(dir_ / "campaign.lock"));
+}
+
+// --threads has the runs' range: more would be capped without a word (runs
+// side by side) or fail every run after campaign.json is written (one run at a time).
+TEST_F(CampaignBinary, ThreadsOutsideTheRunsRangeAreRefusedBeforeAnythingIsWritten) {
+  for (const char* parallel : {"runs", "evaluations"}) {
+    expect_error("--tasks redarm --algos rnd --seeds 1 --budget 10 --threads 100000 --parallel " + std::string(parallel) +
+                     " --out " + out("c"),
+                 "--threads: must be a whole number in 1..256 (got 100000)");
+    EXPECT_FALSE(fs::exists(out("c"))) << parallel;
+  }
 }
 
 TEST_F(CampaignBinary, TinyCampaignWritesRunFoldersThenSkipsThemUntouched) {
@@ -191,7 +202,7 @@ TEST_F(CampaignBinary, ASecondCampaignOnAFolderInUseIsRefused) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!fs::exists(dir_ / "c" / "campaign.json") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  expect_error(grid, "--out " + out("c") + " is in use by another serene_campaign");
+  expect_error(grid, " is in use by another serene_campaign");
   EXPECT_EQ(exit_code(first), 0);
   // Once it has ended, the same command finds the runs complete.
   const Result after = run(grid);
@@ -207,9 +218,12 @@ TEST_F(CampaignBinary, ASecondCampaignOnAFolderInUseIsRefused) {
   const int one_code = exit_code(one), other_code = exit_code(other);
   EXPECT_EQ(std::min(one_code, other_code), 0);
   ASSERT_EQ(std::max(one_code, other_code), 2);
+  // One line (this test's long paths lose their middles to fit in 240 characters).
   const std::string refused = slurp(dir_ / (one_code == 2 ? "one.err" : "other.err"));
-  EXPECT_EQ(refused, "serene_campaign: error: --out " + out("c") + " is in use by another serene_campaign (it holds " +
-                         out("c") + "/campaign.lock); wait for it to end, or stop it\n");
+  expect_one_error_line(refused);
+  EXPECT_NE(refused.find(" is in use by another serene_campaign (it holds "), std::string::npos) << refused;
+  const std::string end = "/c/campaign.lock); wait for it to end, or stop it\n";
+  EXPECT_EQ(refused.substr(refused.size() - end.size()), end) << refused;
 }
 
 TEST_F(CampaignBinary, InterruptedCampaignResumesToTheSameResults) {

@@ -87,6 +87,16 @@ TEST(HardmazeTaskFile, EachBadFieldIsNamedByItsPath) {
             "reward_areas[0].x: must be in [0, 240], got 300");
 }
 
+// A number next to the double limits (a subnormal, the largest double) is
+// named in its refusal like any other, not a crash while the message is written.
+TEST(HardmazeTaskFile, NumbersAtTheDoubleLimitsAreRefusedByName) {
+  EXPECT_EQ(refusal(R"({"world_size": 1e-310})"), "world_size: must be in [24, 6000], got 1e-310");
+  EXPECT_EQ(refusal(R"({"laser_range": 1.7976931348623157e308})"),
+            "laser_range: must be in (0, 120], got 1.7976931348623157e+308");
+  EXPECT_EQ(refusal(R"({"reward_areas": [{"x": 1, "y": 2, "radius": -5e-324}]})"),
+            "reward_areas[0].radius: must be in (0, 600], got -5e-324");
+}
+
 class HardmazeTaskFileBinary : public serene::testing::TaskBinaryTest {
  protected:
   HardmazeTaskFileBinary() : TaskBinaryTest(SERENE_HARDMAZE_BINARY, "serene_hardmaze") {}
@@ -202,12 +212,49 @@ TEST_F(HardmazeTaskFileBinary, ABadFileIsOneLineNamingTheField) {
                "task file " + file.string() + ": lasers[1].angle_degrees: not a number");
   expect_error("--task-file " + (dir_ / "none.json").string() + " --budget 10 --out " + (dir_ / "run").string(),
                "none.json: cannot read it");
+  expect_error("--task-file /dev/zero --budget 10 --out " + (dir_ / "run").string(),
+               "task file /dev/zero: longer than 1048576 bytes");
   const auto not_json = write_file("broken.json", "{\"lasers\": [");
   expect_error("--task-file " + not_json.string() + " --budget 10 --out " + (dir_ / "run").string(), "not JSON");
   const auto walled = write_file("walled.json", R"({"map": ")" + kShippedMap + R"(", "start": {"x": 1, "y": 1}})");
   expect_error("--task-file " + walled.string() + " --budget 10 --out " + (dir_ / "run").string(),
                ": map: map " + kShippedMap + ": the robot's start (1, 1, radius 10) touches a wall");
   EXPECT_FALSE(fs::exists(dir_ / "run"));
+}
+
+// The binary and a campaign refuse a number at the double limits with one
+// line naming the field (exit code 2), as any other bad field.
+TEST_F(HardmazeTaskFileBinary, ANumberAtTheDoubleLimitsIsAOneLineError) {
+  const auto file = write_file("tiny.json", R"({"world_size": 1e-310})");
+  expect_error("--task-file " + file.string() + " --budget 10 --out " + (dir_ / "run").string(),
+               "task file " + file.string() + ": world_size: must be in [24, 6000], got 1e-310");
+  const auto campaign = run_command(std::string(SERENE_CAMPAIGN_BINARY) +
+                                    " --tasks hardmaze --algos rnd --seeds 1 --budget 10 --out " +
+                                    (dir_ / "c").string() + " -- --task-file " + file.string());
+  EXPECT_EQ(campaign.exit_code, 2);
+  EXPECT_NE(campaign.err.find("world_size: must be in [24, 6000], got 1e-310"), std::string::npos) << campaign.err;
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  EXPECT_FALSE(fs::exists(dir_ / "c"));
+}
+
+// A campaign reads its task file again for every run it starts: one whose
+// file changed since campaign.json recorded the task would hold runs of two
+// tasks under one record. Resumed or extended, it is refused, naming the change.
+TEST_F(HardmazeTaskFileBinary, ACampaignRefusesATaskFileChangedSinceItsRecord) {
+  const auto file = write_file("goal.json", R"({"reward_areas": [{"x": 150, "y": 450, "radius": 100}]})");
+  const std::string grid = std::string(SERENE_CAMPAIGN_BINARY) + " --tasks hardmaze --algos rnd --budget 20 --out " +
+                           (dir_ / "c").string();
+  const std::string flags = " -- --episode-steps 20 --task-file " + file.string();
+  ASSERT_EQ(run_command(grid + " --seeds 1" + flags).exit_code, 0);
+  write_file("goal.json", R"({"reward_areas": [{"x": 450, "y": 150, "radius": 100}]})");
+  for (const char* seeds : {" --seeds 1", " --seeds 1-2 --extend"}) {
+    const auto refused = run_command(grid + std::string(seeds) + flags);
+    EXPECT_EQ(refused.exit_code, 2) << seeds;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_NE(refused.err.find("campaign.json records other settings of task hardmaze"), std::string::npos)
+        << refused.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "c" / "hardmaze" / "rnd" / "seed_2"));
 }
 
 }  // namespace

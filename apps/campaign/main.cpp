@@ -5,19 +5,24 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
 #include <cstring>
 #include <iostream>
 #include <optional>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/bindings/whole_number.hpp"
 #include "apps/campaign/campaign_folder.hpp"
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/campaign_runner.hpp"
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/campaign_tally.hpp"
 #include "apps/campaign/task_registry.hpp"
+#include "experiment/command_line.hpp"
+#include "experiment/error_line.hpp"
 #include "experiment/rank_world.hpp"
+#include "experiment/run_config.hpp"
 
 namespace {
 
@@ -69,7 +74,7 @@ int main(int argc, char** argv) {
 
   std::string out, tasks_text = joined(built_task_names()), algorithms_text = joined(algorithm_names());
   std::string seeds_text = "1-5", budget_text, parallel = "runs";
-  int threads = world.threads_per_rank();
+  int threads = std::min(world.threads_per_rank(), kMaxThreads);
   long checkpoint_every = 0;
   bool extend = false;
   CLI::App app{std::string(kProgram) +
@@ -88,8 +93,10 @@ int main(int argc, char** argv) {
                  "runs: runs side by side, one thread each; evaluations: one run at a time on all threads")
       ->check(CLI::IsMember({"runs", "evaluations"}))
       ->capture_default_str();
+  // The runs' own range: a run of --parallel evaluations takes them all.
   app.add_option("--threads", threads,
                  "Cores the campaign uses, per MPI rank (default: all cores, shared among the ranks of a node)")
+      ->transform(whole_number_in(1, kMaxThreads))
       ->capture_default_str();
   app.add_option("--checkpoint-every", checkpoint_every, "Passed to every run: a checkpoint every N evaluations (0: none)")
       ->capture_default_str();
@@ -101,7 +108,7 @@ int main(int argc, char** argv) {
   // waiting for the others. The verdict is {"exit": code} or {"grid": ...}.
   const auto refuse = [&](const std::string& error) {
     if (world.is_root()) {
-      std::cerr << kProgram << ": error: " << error << '\n';
+      std::cerr << error_line(kProgram, error) << '\n';
       world.error_line_printed();
     }
     return nlohmann::json{{"exit", 2}};
@@ -109,7 +116,8 @@ int main(int argc, char** argv) {
   std::optional<CampaignLock> lock;  // rank 0's, held until the campaign ends
   const auto decide = [&]() -> nlohmann::json {
     try {
-      app.parse(own_argc, argv);
+      app.name(argv[0]);
+      parse_arguments(app, {argv + 1, argv + own_argc});
     } catch (const CLI::CallForHelp&) {
       if (world.is_root()) std::cout << app.help();
       return {{"exit", 0}};
@@ -117,7 +125,6 @@ int main(int argc, char** argv) {
       return refuse(error.what());
     }
     try {
-      if (threads < 1) throw std::invalid_argument("--threads must be at least 1");
       if (checkpoint_every < 0) throw std::invalid_argument("--checkpoint-every must not be negative");
       CampaignGrid grid;
       grid.tasks = parse_name_list("--tasks", tasks_text, built_task_names());
@@ -125,7 +132,8 @@ int main(int argc, char** argv) {
       grid.seeds = parse_seeds(seeds_text);
       grid.budgets = parse_budgets(budget_text, grid.tasks, known_task_names());
       check_run_arguments(run_flags);
-      for (const std::string& task : grid.tasks) check_run_flags(make_task_binding(task), run_flags);
+      for (const std::string& task : grid.tasks)
+        grid.task_settings[task] = check_run_flags(make_task_binding(task), run_flags);
       grid.run_arguments = run_flags;
       if (world.is_root()) {
         OpenedCampaign opened = open_campaign_folder(out, grid, extend);
@@ -162,8 +170,9 @@ int main(int argc, char** argv) {
   for (const std::string& report : reports) tallies.push_back(tally_from_json(nlohmann::json::parse(report)));
   const CampaignTally total = sum_tallies(tallies);
   if (!total.failed.empty()) {
-    std::cerr << kProgram << ": error: failed: " << joined(total.failed, ", ") << " ("
-              << describe_tally(total, world.size()) << "); their errors are above\n";
+    std::cerr << error_line(kProgram, "failed: " + joined(total.failed, ", ") + " (" +
+                                          describe_tally(total, world.size()) + "); their errors are above")
+              << '\n';
     world.error_line_printed();
     return 1;
   }
