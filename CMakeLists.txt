@@ -62,7 +62,8 @@ if(NOT SERENE_WITH_MPI STREQUAL "OFF")
 endif()
 
 # Whether the building machine runs x86-64-v3 code (AVX2): the defaults of the
-# options that build a task's hot loops for it (SERENE_SOA_X86_64_V3, SERENE_ARM_X86_64_V3).
+# options that build a task's hot loops for it (SERENE_SOA_X86_64_V3, SERENE_ARM_X86_64_V3,
+# SERENE_ANT_X86_64_V3).
 include(CheckCXXSourceRuns)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
                       SERENE_BUILD_MACHINE_HAS_X86_64_V3)

@@ -11,13 +11,20 @@
 //   bool settled(std::size_t i) const;                i's state will not change any more (at
 //                                                     rest, or stopped): it is stepped no more
 //
-// and its scoring, a function of the batch once the episode is over.
+// and its scoring, a function of the batch once the episode is over. A batch
+// that steps several individuals faster together also has
+//
+//   void step_together(const std::size_t* ids, std::size_t count, const double* actions);
+//                                                     step(ids[k], actions + k * outputs), k < count
+//
+// which the loop then calls once a step for all the individuals still moving.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -49,6 +56,13 @@ void check_genome_size(const std::string& task, const GenomeMatrix& genomes, std
 // every value is finite.
 void check_finite(const std::string& task, const char* what, std::size_t row, const double* values,
                   std::size_t count);
+
+template <class Batch, class = void>
+constexpr bool kStepsTogether = false;
+template <class Batch>
+constexpr bool kStepsTogether<Batch, std::void_t<decltype(std::declval<Batch&>().step_together(
+                                         std::declval<const std::size_t*>(), std::size_t{}, std::declval<const double*>()))>> =
+    true;
 
 template <class Batch>
 class EpisodeRunner {
@@ -121,10 +135,11 @@ class EpisodeRunner {
       controller_.forward_batch(moving_genomes.data(), genome_size, moving.size(), observations.data(),
                                 actions.data(), scratch.data());
       check_actions(actions.data(), moving, begin);
+      if constexpr (kStepsTogether<Batch>) batch.step_together(moving.data(), moving.size(), actions.data());
       std::size_t kept = 0;
       for (std::size_t k = 0; k < moving.size(); ++k) {
         const std::size_t i = moving[k];
-        batch.step(i, &actions[k * outputs]);
+        if constexpr (!kStepsTogether<Batch>) batch.step(i, &actions[k * outputs]);
         if (batch.settled(i)) continue;
         batch.observe(i, &observations[kept * inputs]);
         if (kept != k) std::copy_n(&moving_genomes[k * genome_size], genome_size, &moving_genomes[kept * genome_size]);

@@ -164,36 +164,44 @@ struct Motion {
   double energy = 0;
 };
 Motion motion_of(const SoaAntModel& model, const AntTree& tree, double* qpos, const double* qvel) {
-  AntPose pose;
-  AntSmooth smooth;
+  DynamicsLanes lanes;
   const double ctrl[8] = {0};
-  compute_pose(model, qpos, pose);
-  compute_smooth(model, tree, pose, qvel, ctrl, smooth);
+  double* const positions[1] = {qpos};
+  const double* const velocities[1] = {qvel};
+  const double* const controls[1] = {ctrl};
+  compute_dynamics(model, tree, 1, positions, velocities, controls, lanes);
+  // Lane 0 is the ant.
+  const auto vec3 = [](const DynamicsLanes::L3& v) { return Vec3{v[0][0], v[1][0], v[2][0]}; };
+  const Vec3 point = vec3(lanes.point);
   double mass = 0;
   Vec3 centre{};
   for (int b = 0; b < tree.bodies; ++b) {
     mass += model.bodies[b].mass;
-    centre = add(centre, scale(pose.com[b], model.bodies[b].mass));
+    centre = add(centre, scale(vec3(lanes.com[b]), model.bodies[b].mass));
   }
   centre = scale(centre, 1 / mass);
   Motion motion;
   for (int b = 0; b < tree.bodies; ++b) {
     const AntBody& body = model.bodies[b];
-    const Spatial& v = smooth.velocity[b];
-    const Vec3 w = {v[0], v[1], v[2]};
-    const Vec3 com_velocity = add({v[3], v[4], v[5]}, cross(w, sub(pose.com[b], smooth.point)));
+    const auto& v = lanes.velocity[b];
+    const Vec3 w = {v[0][0], v[1][0], v[2][0]};
+    const Vec3 com = vec3(lanes.com[b]);
+    const Vec3 com_velocity = add(Vec3{v[3][0], v[4][0], v[5][0]}, cross(w, sub(com, point)));
     motion.linear = add(motion.linear, scale(com_velocity, body.mass));
     // r x m v plus the body's own spin I w, I = R I_body R'.
-    const Mat3& r = pose.xrot[b];
+    Mat3 r;
+    for (int k = 0; k < 9; ++k) r[k] = lanes.xrot[b][k][0];
     const auto& i = body.inertia;
     const Vec3 local_w = rotate_back(r, w);
     const Vec3 spin = rotate(r, {i[0] * local_w[0] + i[3] * local_w[1] + i[4] * local_w[2],
                                  i[3] * local_w[0] + i[1] * local_w[1] + i[5] * local_w[2],
                                  i[4] * local_w[0] + i[5] * local_w[1] + i[2] * local_w[2]});
-    motion.angular = add(motion.angular, add(cross(sub(pose.com[b], centre), scale(com_velocity, body.mass)), spin));
+    motion.angular = add(motion.angular, add(cross(sub(com, centre), scale(com_velocity, body.mass)), spin));
   }
+  DofMatrix m;
+  for (int k = 0; k < kDofs * kDofs; ++k) m[k] = lanes.mass[k][0];
   double mv[kDofs];
-  tree_multiply(tree, smooth.mass, qvel, mv);
+  tree_multiply(tree, m, qvel, mv);
   for (int k = 0; k < kDofs; ++k) motion.energy += 0.5 * qvel[k] * mv[k];  // the rotors' armature included
   return motion;
 }
@@ -335,6 +343,53 @@ TEST(SoaAnt, ADivergedAntStopsWhereMujocoWouldResetIt) {
   qpos[8] = std::nan("");
   ants.set_state(1, qpos, qvel);
   EXPECT_TRUE(ants.diverged(1));
+}
+
+// The lanes of a group are independent: ants stepped four at a time end
+// bit for bit where each ends stepped alone, a diverging one among them.
+TEST(SoaAnt, AntsSteppedTogetherEndAsEachAlone) {
+  auto model = std::make_shared<const SoaAntModel>(*shipped().compiled());
+  const std::size_t count = 7;  // a full group of four and one of three
+  SoaAntBatch together(model, count, nullptr, kFrameSkip), alone(model, count, nullptr, kFrameSkip);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (std::size_t i = 0; i < count; ++i) {
+    double qpos[kPositions], qvel[kDofs];
+    for (int k = 0; k < kPositions; ++k) qpos[k] = model->qpos0[k] + 0.1 * unit(rng);
+    for (int k = 0; k < kDofs; ++k) qvel[k] = unit(rng);
+    together.set_state(i, qpos, qvel);
+    alone.set_state(i, qpos, qvel);
+  }
+  std::vector<std::size_t> ids = {6, 0, 1, 2, 3, 4, 5};
+  std::vector<double> actions(8 * count);
+  for (int step = 0; step < 150; ++step) {
+    for (double& a : actions) a = unit(rng);
+    if (step == 60) actions[8 * 3] = 1e300;  // ids[3], ant 2: the motor clamps, the ant does not diverge
+    together.step_together(ids.data(), count, actions.data());
+    for (std::size_t k = 0; k < count; ++k) alone.step(ids[k], &actions[8 * k]);
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(together.diverged(i), alone.diverged(i));
+    for (int k = 0; k < kPositions; ++k) ASSERT_EQ(together.qpos(i)[k], alone.qpos(i)[k]) << k;
+    for (int k = 0; k < kDofs; ++k) ASSERT_EQ(together.qvel(i)[k], alone.qvel(i)[k]) << k;
+  }
+  // An ant that diverges leaves its group's others as they would be alone.
+  double qpos[kPositions], qvel[kDofs] = {0};
+  std::copy_n(model->qpos0.data(), kPositions, qpos);
+  qvel[7] = 9e9;  // sound now, beyond MuJoCo's 1e10 within a step
+  together.set_state(1, qpos, qvel);
+  alone.set_state(1, qpos, qvel);
+  for (int step = 0; step < 5; ++step) {
+    together.step_together(ids.data(), count, actions.data());
+    for (std::size_t k = 0; k < count; ++k) alone.step(ids[k], &actions[8 * k]);
+  }
+  EXPECT_TRUE(together.diverged(1));
+  for (std::size_t i = 0; i < count; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(together.diverged(i), alone.diverged(i));
+    for (int k = 0; k < kPositions; ++k) ASSERT_EQ(together.qpos(i)[k], alone.qpos(i)[k]) << k;
+  }
 }
 
 TEST(SoaAnt, OneAndTwoThreadsAreBitIdentical) {

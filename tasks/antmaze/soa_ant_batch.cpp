@@ -24,7 +24,7 @@ void integrate_positions(double* qpos, const double* qvel, double h) {
   for (int k = 0; k < 3; ++k) qpos[k] += h * qvel[k];
   Vec3 axis = {qvel[3], qvel[4], qvel[5]};
   const double angle = h * normalize(axis);
-  Quat q = multiply({qpos[3], qpos[4], qpos[5], qpos[6]}, axis_angle(axis, angle));
+  Quat q = multiply(Quat{qpos[3], qpos[4], qpos[5], qpos[6]}, axis_angle(axis, angle));
   normalize(q);
   for (int k = 0; k < 4; ++k) qpos[3 + k] = q[k];
   for (int k = 6; k < kDofs; ++k) qpos[k + 1] += h * qvel[k];
@@ -32,48 +32,104 @@ void integrate_positions(double* qpos, const double* qvel, double h) {
 
 }  // namespace
 
-bool forward(const SoaAntModel& model, const AntTree& tree, double* qpos, const double* qvel, const double* ctrl,
-             double* warm, double* qacc, ForwardScratch& s) {
-  compute_pose(model, qpos, s.pose);
-  compute_smooth(model, tree, s.pose, qvel, ctrl, s.smooth);
-  collide(model, s.pose, s.contacts);
-  build_rows(model, s.smooth, tree, qpos, qvel, s.contacts, s.rows);
-  if (solve_constraints(tree, s.smooth, s.rows, warm, qacc, s.solver) < 0) return false;
-  std::copy_n(qacc, kDofs, warm);
-  return true;
+void forward(const SoaAntModel& model, const AntTree& tree, AntInGroup* ants, int count, double* const qacc[],
+             ForwardScratch& s) {
+  if (count == 0) return;
+  double* qpos[kLanes] = {};
+  const double* qvel[kLanes] = {};
+  const double* ctrl[kLanes] = {};
+  for (int l = 0; l < count; ++l) {
+    qpos[l] = ants[l].qpos;
+    qvel[l] = ants[l].qvel;
+    ctrl[l] = ants[l].ctrl;
+  }
+  compute_dynamics(model, tree, count, qpos, qvel, ctrl, s.lanes);
+  for (int l = 0; l < count; ++l) {
+    AntInGroup& ant = ants[l];
+    copy_lane(s.lanes, l, s.pose, s.smooth);
+    collide(model, s.pose, s.contacts);
+    build_rows(model, s.smooth, tree, ant.qpos, ant.qvel, s.contacts, s.rows);
+    if (solve_constraints(tree, s.smooth, s.rows, ant.warm, qacc[l], s.solver) < 0) {
+      ant.ok = false;
+      continue;
+    }
+    std::copy_n(qacc[l], kDofs, ant.warm);
+  }
 }
 
-bool rk4_step(const SoaAntModel& model, const AntTree& tree, double* qpos, double* qvel, const double* ctrl,
-              double* warm, ForwardScratch& s) {
-  if (bad(qpos, kPositions) || bad(qvel, kDofs)) return false;
+bool forward(const SoaAntModel& model, const AntTree& tree, double* qpos, const double* qvel, const double* ctrl,
+             double* warm, double* qacc, ForwardScratch& scratch) {
+  double velocity[kDofs];
+  std::copy_n(qvel, kDofs, velocity);
+  AntInGroup ant{qpos, velocity, ctrl, warm};
+  forward(model, tree, &ant, 1, &qacc, scratch);
+  return ant.ok;
+}
+
+void rk4_step(const SoaAntModel& model, const AntTree& tree, AntInGroup* ants, int count, ForwardScratch& s) {
   // The tableau: stage i starts from stage 0 moved by A(i) times stage i-1's rates.
   constexpr double kA[3] = {0.5, 0.5, 1.0};
   constexpr double kB[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
   const double h = model.timestep;
-  double stage_qpos[kPositions], velocities[4][kDofs], accelerations[4][kDofs];
-  std::copy_n(qvel, kDofs, velocities[0]);
-  if (!forward(model, tree, qpos, qvel, ctrl, warm, accelerations[0], s)) return false;
-  if (bad(accelerations[0], kDofs)) return false;
-  for (int i = 1; i < 4; ++i) {
-    double move[kDofs];
-    for (int k = 0; k < kDofs; ++k) move[k] = kA[i - 1] * velocities[i - 1][k];
-    std::copy_n(qpos, kPositions, stage_qpos);
-    integrate_positions(stage_qpos, move, h);
-    for (int k = 0; k < kDofs; ++k) velocities[i][k] = qvel[k] + h * (kA[i - 1] * accelerations[i - 1][k]);
-    if (!forward(model, tree, stage_qpos, velocities[i], ctrl, warm, accelerations[i], s)) return false;
-  }
-  double move[kDofs], rate[kDofs];
-  for (int k = 0; k < kDofs; ++k) {
-    move[k] = 0;
-    rate[k] = 0;
-    for (int j = 0; j < 4; ++j) {
-      move[k] += kB[j] * velocities[j][k];
-      rate[k] += kB[j] * accelerations[j][k];
+  double stage_qpos[kLanes][kPositions], velocities[kLanes][4][kDofs], accelerations[kLanes][4][kDofs];
+  // The stage's forward on the ants still sound, packed into the first lanes.
+  const auto forward_stage = [&](int stage) {
+    AntInGroup live[kLanes];
+    double* qacc[kLanes] = {};
+    int index[kLanes] = {}, n = 0;
+    for (int l = 0; l < count; ++l) {
+      if (!ants[l].ok) continue;
+      live[n] = ants[l];
+      live[n].qvel = velocities[l][stage];
+      if (stage > 0) live[n].qpos = stage_qpos[l];
+      qacc[n] = accelerations[l][stage];
+      index[n++] = l;
     }
+    forward(model, tree, live, n, qacc, s);
+    for (int k = 0; k < n; ++k) ants[index[k]].ok = live[k].ok;
+  };
+  for (int l = 0; l < count; ++l) {
+    AntInGroup& ant = ants[l];
+    ant.ok = ant.ok && !bad(ant.qpos, kPositions) && !bad(ant.qvel, kDofs);
+    std::copy_n(ant.qvel, kDofs, velocities[l][0]);
   }
-  for (int k = 0; k < kDofs; ++k) qvel[k] += h * rate[k];
-  integrate_positions(qpos, move, h);
-  return !bad(qpos, kPositions) && !bad(qvel, kDofs);
+  forward_stage(0);
+  for (int l = 0; l < count; ++l) ants[l].ok = ants[l].ok && !bad(accelerations[l][0], kDofs);
+  for (int i = 1; i < 4; ++i) {
+    for (int l = 0; l < count; ++l) {
+      if (!ants[l].ok) continue;
+      double move[kDofs];
+      for (int k = 0; k < kDofs; ++k) move[k] = kA[i - 1] * velocities[l][i - 1][k];
+      std::copy_n(ants[l].qpos, kPositions, stage_qpos[l]);
+      integrate_positions(stage_qpos[l], move, h);
+      for (int k = 0; k < kDofs; ++k)
+        velocities[l][i][k] = ants[l].qvel[k] + h * (kA[i - 1] * accelerations[l][i - 1][k]);
+    }
+    forward_stage(i);
+  }
+  for (int l = 0; l < count; ++l) {
+    AntInGroup& ant = ants[l];
+    if (!ant.ok) continue;
+    double move[kDofs], rate[kDofs];
+    for (int k = 0; k < kDofs; ++k) {
+      move[k] = 0;
+      rate[k] = 0;
+      for (int j = 0; j < 4; ++j) {
+        move[k] += kB[j] * velocities[l][j][k];
+        rate[k] += kB[j] * accelerations[l][j][k];
+      }
+    }
+    for (int k = 0; k < kDofs; ++k) ant.qvel[k] += h * rate[k];
+    integrate_positions(ant.qpos, move, h);
+    ant.ok = !bad(ant.qpos, kPositions) && !bad(ant.qvel, kDofs);
+  }
+}
+
+bool rk4_step(const SoaAntModel& model, const AntTree& tree, double* qpos, double* qvel, const double* ctrl,
+              double* warm, ForwardScratch& scratch) {
+  AntInGroup ant{qpos, qvel, ctrl, warm};
+  rk4_step(model, tree, &ant, 1, scratch);
+  return ant.ok;
 }
 
 SoaAntBatch::SoaAntBatch(std::shared_ptr<const SoaAntModel> model, std::size_t count, const ResetNoise* noise,
@@ -117,16 +173,23 @@ void SoaAntBatch::observe(std::size_t i, double* observation) const {
   observation[1] = to_bd(observation[1]);
 }
 
-void SoaAntBatch::step(std::size_t i, const double* actions) {
-  if (diverged_[i]) return;
-  double* qpos = &qpos_[i * kPositions];
-  double* qvel = &qvel_[i * kDofs];
-  double* warm = &warm_[i * kDofs];
-  for (int k = 0; k < frame_skip_; ++k)
-    if (!rk4_step(*model_, tree_, qpos, qvel, actions, warm, scratch_)) {
-      diverged_[i] = 1;
-      return;
+void SoaAntBatch::step(std::size_t i, const double* actions) { step_together(&i, 1, actions); }
+
+void SoaAntBatch::step_together(const std::size_t* ants, std::size_t count, const double* actions) {
+  const std::size_t motors = model_->motors.size();
+  for (std::size_t first = 0; first < count; first += kLanes) {
+    AntInGroup group[kLanes];
+    std::size_t members[kLanes];
+    int n = 0;
+    for (std::size_t k = first; k < std::min(count, first + kLanes); ++k) {
+      const std::size_t i = ants[k];
+      if (diverged_[i]) continue;
+      group[n] = {&qpos_[i * kPositions], &qvel_[i * kDofs], actions + k * motors, &warm_[i * kDofs]};
+      members[n++] = i;
     }
+    for (int step = 0; step < frame_skip_; ++step) rk4_step(*model_, tree_, group, n, scratch_);
+    for (int k = 0; k < n; ++k) diverged_[members[k]] = !group[k].ok;
+  }
 }
 
 }  // namespace serene::antmaze::soa

@@ -12,8 +12,11 @@
 
 namespace serene::antmaze::soa {
 
-// One forward evaluation's scratch: poses, dynamics, contacts, rows.
+// One forward evaluation's scratch: the group's dynamics lane by lane, then,
+// ant by ant, its pose and dynamics, contacts, rows and solve (after a
+// forward, those of the group's last ant).
 struct ForwardScratch {
+  DynamicsLanes lanes;
   AntPose pose;
   AntSmooth smooth;
   std::vector<Contact> contacts;
@@ -21,15 +24,32 @@ struct ForwardScratch {
   SolverScratch solver;
 };
 
-// qacc of one ant in (qpos, qvel) under ctrl, warm-started from and saving
-// to `warm` (MuJoCo's qacc_warmstart). Normalises qpos's quaternion in place.
-// False if the solve met a non-finite value.
+// One ant of a group stepped together: its state, its controls, its solver's
+// warm start (MuJoCo's qacc_warmstart), and whether it is still sound.
+struct AntInGroup {
+  double* qpos = nullptr;
+  double* qvel = nullptr;
+  const double* ctrl = nullptr;
+  double* warm = nullptr;
+  bool ok = true;
+};
+
+// qacc of ants[0 .. count) (count <= kLanes) in their (qpos, qvel) under
+// ctrl, warm-started from and saving to warm; qacc[l] has kDofs numbers.
+// Normalises each qpos's quaternion in place. An ant whose solve meets a
+// non-finite value gets ok = false.
+void forward(const SoaAntModel& model, const AntTree& tree, AntInGroup* ants, int count, double* const qacc[],
+             ForwardScratch& scratch);
+// The same for one ant; false if its solve met a non-finite value.
 bool forward(const SoaAntModel& model, const AntTree& tree, double* qpos, const double* qvel, const double* ctrl,
              double* warm, double* qacc, ForwardScratch& scratch);
 
-// One physics step of RK4 (mj_step with integrator RK4): qpos, qvel advance by
-// the model's timestep. False if a value became non-finite or huge (MuJoCo's
-// 1e10), when MuJoCo would reset the state.
+// One physics step of RK4 (mj_step with integrator RK4) for ants[0 .. count):
+// qpos, qvel advance by the model's timestep. An ant whose state becomes
+// non-finite or huge (MuJoCo's 1e10, when MuJoCo would reset it) gets
+// ok = false and keeps the state it had (its quaternion normalised).
+void rk4_step(const SoaAntModel& model, const AntTree& tree, AntInGroup* ants, int count, ForwardScratch& scratch);
+// The same for one ant; false if its state became non-finite or huge.
 bool rk4_step(const SoaAntModel& model, const AntTree& tree, double* qpos, double* qvel, const double* ctrl,
               double* warm, ForwardScratch& scratch);
 
@@ -45,6 +65,9 @@ class SoaAntBatch {
   void observe(std::size_t i, double* observation) const;
   // ctrl = actions, then frame_skip physics steps. A diverged ant stays as it was.
   void step(std::size_t i, const double* actions);
+  // step() for ants[0 .. count), ant ants[k]'s actions from actions + k *
+  // motors, kLanes at a time (EpisodeRunner's step_together).
+  void step_together(const std::size_t* ants, std::size_t count, const double* actions);
   bool settled(std::size_t i) const { return diverged_[i] != 0; }
 
   double torso_x(std::size_t i) const { return qpos_[i * kPositions]; }

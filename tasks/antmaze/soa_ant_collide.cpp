@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "tasks/antmaze/soa_ant_math.hpp"
 
@@ -149,7 +150,7 @@ void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>
   contacts.clear();
   // A sphere about the torso that holds every geom of the ant: a world geom
   // beyond it (and its margin) has no contact with any of them.
-  const Vec3& torso = pose.xpos[0];
+  const Vec3& torso = pose.torso;
   double reach2 = 0, bound = 0;
   for (std::size_t g = 0; g < model.ant_geoms.size(); ++g) {
     const Vec3 d = sub(pose.geom_pos[g], torso);
@@ -170,19 +171,18 @@ void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>
     }
   }
   const Vec3 none = {0, 0, 0};
-  for (std::size_t p = 0; p < model.pairs.size(); ++p) {
+  const auto collide_pair = [&](int p) {
     const ContactPair& pair = model.pairs[p];
-    if (pair.world_geom < 64 && !near[pair.world_geom]) continue;
     const AntGeom& geom = model.ant_geoms[pair.ant_geom];
     const WorldGeom& world = model.world_geoms[pair.world_geom];
     const Vec3& centre = pose.geom_pos[pair.ant_geom];
     const double include = pair.margin - pair.gap;
     const auto keep = [&](const Touch& touch, const Vec3& hint) {
-      if (touch.dist < include) add_contact(touch, hint, static_cast<int>(p), contacts);
+      if (touch.dist < include) add_contact(touch, hint, p, contacts);
     };
     Touch touch;
     if (world.shape == WorldShape::plane) {
-      if (dot(sub(centre, world.pos), column(world.rot, 2)) > pair.margin + geom.bound) continue;
+      if (dot(sub(centre, world.pos), column(world.rot, 2)) > pair.margin + geom.bound) return;
       if (geom.shape == AntShape::sphere) {
         if (plane_sphere(world, centre, geom.radius, pair.margin, touch)) keep(touch, none);
       } else {
@@ -191,14 +191,14 @@ void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>
         if (plane_sphere(world, add(centre, half), geom.radius, pair.margin, touch)) keep(touch, axis);
         if (plane_sphere(world, sub(centre, half), geom.radius, pair.margin, touch)) keep(touch, axis);
       }
-      continue;
+      return;
     }
     const Vec3 apart = sub(centre, world.pos);
     const double limit = geom.bound + world.bound + pair.margin;
-    if (dot(apart, apart) > limit * limit) continue;
+    if (dot(apart, apart) > limit * limit) return;
     if (geom.shape == AntShape::sphere) {
       if (sphere_box(centre, geom.radius, world, pair.margin, touch)) keep(touch, none);
-      continue;
+      return;
     }
     // A capsule against a box: the sphere at its point nearest the box, and
     // the sphere at its other end when that one touches too (a capsule
@@ -207,12 +207,22 @@ void collide(const SoaAntModel& model, const AntPose& pose, std::vector<Contact>
     const Vec3 half = scale(axis, geom.half_length);
     const Vec3 local_centre = rotate_back(world.rot, sub(centre, world.pos));
     const double t = nearest_on_segment(local_centre, rotate_back(world.rot, half), world.half_size);
-    if (!sphere_box(add(centre, scale(half, t)), geom.radius, world, pair.margin, touch)) continue;
+    if (!sphere_box(add(centre, scale(half, t)), geom.radius, world, pair.margin, touch)) return;
     keep(touch, none);
     // The other end too, unless the nearest point's centre is inside the box (that one contact, as MuJoCo).
     if ((t == 1 || t == -1) && touch.dist > -geom.radius &&
         sphere_box(sub(centre, scale(half, t)), geom.radius, world, pair.margin, touch))
       keep(touch, none);
+  };
+  // The pairs of the near world geoms, in the model's order (the rows' order
+  // follows it), 64 a word of the model's bit sets.
+  const std::size_t words = model.pair_words;
+  for (std::size_t k = 0; k < words; ++k) {
+    std::uint64_t candidates = 0;
+    for (std::size_t w = 0; w < model.world_geoms.size(); ++w)
+      if (w >= 64 || near[w]) candidates |= model.world_pair_bits[w * words + k];
+    for (; candidates != 0; candidates &= candidates - 1)
+      collide_pair(static_cast<int>(64 * k) + __builtin_ctzll(candidates));
   }
 }
 

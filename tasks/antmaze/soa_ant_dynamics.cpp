@@ -9,64 +9,149 @@ namespace serene::antmaze::soa {
 
 namespace {
 
-Vec3 angular(const Spatial& s) { return {s[0], s[1], s[2]}; }
-Vec3 linear(const Spatial& s) { return {s[3], s[4], s[5]}; }
-Spatial spatial(const Vec3& a, const Vec3& l) { return {a[0], a[1], a[2], l[0], l[1], l[2]}; }
-Spatial add6(const Spatial& a, const Spatial& b) {
+template <class T>
+using SpatialOf = std::array<T, 6>;
+using L3 = Vec3Of<Lanes>;
+using LQuat = QuatOf<Lanes>;
+using LMat3 = Mat3Of<Lanes>;
+using LSpatial = SpatialOf<Lanes>;
+
+template <class T>
+[[gnu::always_inline]] inline Vec3Of<T> angular(const SpatialOf<T>& s) { return {s[0], s[1], s[2]}; }
+template <class T>
+[[gnu::always_inline]] inline Vec3Of<T> linear(const SpatialOf<T>& s) { return {s[3], s[4], s[5]}; }
+template <class T>
+[[gnu::always_inline]] inline SpatialOf<T> spatial(const Vec3Of<T>& a, const Vec3Of<T>& l) { return {a[0], a[1], a[2], l[0], l[1], l[2]}; }
+template <class T>
+[[gnu::always_inline]] inline SpatialOf<T> add6(const SpatialOf<T>& a, const SpatialOf<T>& b) {
   return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3], a[4] + b[4], a[5] + b[5]};
 }
-Spatial scaled(const Spatial& a, double s) { return {a[0] * s, a[1] * s, a[2] * s, a[3] * s, a[4] * s, a[5] * s}; }
-double dot6(const Spatial& a, const Spatial& b) {
+template <class T>
+[[gnu::always_inline]] inline SpatialOf<T> scaled(const SpatialOf<T>& a, const T& s) {
+  return {a[0] * s, a[1] * s, a[2] * s, a[3] * s, a[4] * s, a[5] * s};
+}
+template <class T>
+[[gnu::always_inline]] inline T dot6(const SpatialOf<T>& a, const SpatialOf<T>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
 }
 // v x m for motions, v x* f for forces.
-Spatial cross_motion(const Spatial& v, const Spatial& m) {
-  const Vec3 w = angular(v);
+template <class T>
+[[gnu::always_inline]] inline SpatialOf<T> cross_motion(const SpatialOf<T>& v, const SpatialOf<T>& m) {
+  const Vec3Of<T> w = angular(v);
   return spatial(cross(w, angular(m)), add(cross(w, linear(m)), cross(linear(v), angular(m))));
 }
-Spatial cross_force(const Spatial& v, const Spatial& f) {
-  const Vec3 w = angular(v);
+template <class T>
+[[gnu::always_inline]] inline SpatialOf<T> cross_force(const SpatialOf<T>& v, const SpatialOf<T>& f) {
+  const Vec3Of<T> w = angular(v);
   return spatial(add(cross(w, angular(f)), cross(linear(v), linear(f))), cross(w, linear(f)));
+}
+
+L3 lanes_of(const Vec3& v) { return {v[0], v[1], v[2]}; }
+LQuat lanes_of(const Quat& q) { return {q[0], q[1], q[2], q[3]}; }
+
+// normalize(Quat&) of soa_ant_math.hpp, lane by lane.
+void normalize_lanes(LQuat& q) {
+  const Lanes n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const Lanes inverse = 1 / n;
+  for (int c = 0; c < 4; ++c) q[c] = where_less(n, kMinValue, c == 0 ? 1.0 : 0.0, q[c] * inverse);
+}
+// axis_angle() of soa_ant_math.hpp, lane by lane (the C library's sin and cos).
+LQuat axis_angle_lanes(const Vec3& axis, const Lanes& angle) {
+  const Lanes half = angle * 0.5;
+  Lanes s, c;
+  for (int l = 0; l < kLanes; ++l) {
+    s[l] = std::sin(half[l]);
+    c[l] = std::cos(half[l]);
+  }
+  return {where_equal(angle, 0.0, 1.0, c), where_equal(angle, 0.0, 0.0, axis[0] * s),
+          where_equal(angle, 0.0, 0.0, axis[1] * s), where_equal(angle, 0.0, 0.0, axis[2] * s)};
 }
 
 // A rigid body's inertia about p: the rotational part (symmetric, 6 numbers
 // xx yy zz xy xz yz), the first moment h = m (c - p), the mass.
 struct Inertia {
-  std::array<double, 6> rotational;
-  Vec3 moment;
-  double mass;
+  std::array<Lanes, 6> rotational;
+  L3 moment;
+  Lanes mass;
   void include(const Inertia& o) {
     for (int k = 0; k < 6; ++k) rotational[k] += o.rotational[k];
     for (int k = 0; k < 3; ++k) moment[k] += o.moment[k];
     mass += o.mass;
   }
-  Spatial times(const Spatial& v) const {
-    const Vec3 w = angular(v), l = linear(v);
+  [[gnu::always_inline]] LSpatial times(const LSpatial& v) const {
+    const L3 w = angular(v), l = linear(v);
     const auto& i = rotational;
-    const Vec3 iw = {i[0] * w[0] + i[3] * w[1] + i[4] * w[2], i[3] * w[0] + i[1] * w[1] + i[5] * w[2],
-                     i[4] * w[0] + i[5] * w[1] + i[2] * w[2]};
+    const L3 iw = {i[0] * w[0] + i[3] * w[1] + i[4] * w[2], i[3] * w[0] + i[1] * w[1] + i[5] * w[2],
+                   i[4] * w[0] + i[5] * w[1] + i[2] * w[2]};
     return spatial(soa::add(iw, cross(moment, l)), sub(scale(l, mass), cross(moment, w)));
   }
 };
 
 // The body's inertia R I R' about its centre (I in its own frame, R its
 // rotation), then about p by the parallel-axis term m (|r|^2 E - r r').
-Inertia body_inertia(const AntBody& body, const Mat3& r, const Vec3& offset) {
+Inertia body_inertia(const AntBody& body, const LMat3& r, const L3& offset) {
   const auto& i = body.inertia;
   const double local[9] = {i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]};
-  double ri[9];
+  Lanes ri[9];
   for (int a = 0; a < 3; ++a)
     for (int c = 0; c < 3; ++c) ri[3 * a + c] = r[3 * a] * local[c] + r[3 * a + 1] * local[3 + c] + r[3 * a + 2] * local[6 + c];
   const auto entry = [&](int a, int c) { return ri[3 * a] * r[3 * c] + ri[3 * a + 1] * r[3 * c + 1] + ri[3 * a + 2] * r[3 * c + 2]; };
   Inertia inertia;
-  const double rr = dot(offset, offset), m = body.mass;
-  const Vec3& o = offset;
+  const Lanes rr = dot(offset, offset);
+  const double m = body.mass;
+  const L3& o = offset;
   inertia.mass = m;
-  inertia.moment = scale(offset, m);
+  inertia.moment = scale(offset, Lanes(m));
   inertia.rotational = {entry(0, 0) + m * (rr - o[0] * o[0]), entry(1, 1) + m * (rr - o[1] * o[1]),
                         entry(2, 2) + m * (rr - o[2] * o[2]), entry(0, 1) - m * o[0] * o[1],
                         entry(0, 2) - m * o[0] * o[2],        entry(1, 2) - m * o[1] * o[2]};
   return inertia;
+}
+
+// The poses of the lanes' ants from their qpos (lanes), the torso's quaternion
+// normalised in qpos.
+void compute_pose(const SoaAntModel& model, Lanes* qpos, DynamicsLanes& pose) {
+  LQuat root = {qpos[3], qpos[4], qpos[5], qpos[6]};
+  normalize_lanes(root);
+  for (int k = 0; k < 4; ++k) qpos[3 + k] = root[k];
+  const int bodies = static_cast<int>(model.bodies.size());
+  for (int b = 0; b < bodies; ++b) {
+    const AntBody& body = model.bodies[b];
+    L3 pos;
+    LQuat quat;
+    if (body.parent < 0) {
+      pos = {qpos[0], qpos[1], qpos[2]};
+      quat = root;
+    } else {
+      pos = add(pose.xpos[body.parent], rotate(pose.xrot[body.parent], lanes_of(body.pos)));
+      quat = multiply(pose.xquat[body.parent], lanes_of(body.quat));
+      if (body.dof >= 0) {
+        // The rotation about the anchor moves the body's origin unless the anchor is at it.
+        const bool off_origin = body.anchor != Vec3{0, 0, 0};
+        const L3 offset = off_origin ? rotate(to_matrix(quat), lanes_of(body.anchor)) : L3{0.0, 0.0, 0.0};
+        pose.hinge_anchor[b] = add(pos, offset);
+        const int q = body.qpos;
+        quat = multiply(quat, axis_angle_lanes(body.axis, qpos[q] - model.qpos0[q]));
+        if (off_origin) pos = add(pos, sub(offset, rotate(to_matrix(quat), lanes_of(body.anchor))));
+      }
+    }
+    normalize_lanes(quat);
+    pose.xpos[b] = pos;
+    pose.xquat[b] = quat;
+    pose.xrot[b] = to_matrix(quat);
+    pose.com[b] = add(pos, rotate(pose.xrot[b], lanes_of(body.ipos)));
+    // The hinge turns about its own axis: the axis is the same before and after.
+    if (body.dof >= 0 && body.parent >= 0) pose.hinge_axis[b] = rotate(pose.xrot[b], lanes_of(body.axis));
+  }
+  const std::size_t geoms = model.ant_geoms.size();
+  pose.geom_pos.resize(geoms);
+  pose.geom_axis.resize(geoms);
+  for (std::size_t g = 0; g < geoms; ++g) {
+    const AntGeom& geom = model.ant_geoms[g];
+    const LMat3& r = pose.xrot[geom.body];
+    pose.geom_pos[g] = add(pose.xpos[geom.body], rotate(r, lanes_of(geom.pos)));
+    if (geom.shape == AntShape::capsule) pose.geom_axis[g] = rotate(r, lanes_of(geom.axis));
+  }
 }
 
 }  // namespace
@@ -99,68 +184,28 @@ AntTree::AntTree(const SoaAntModel& model) : bodies(static_cast<int>(model.bodie
   }
 }
 
-void compute_pose(const SoaAntModel& model, double* qpos, AntPose& pose) {
-  Quat root = {qpos[3], qpos[4], qpos[5], qpos[6]};
-  normalize(root);
-  for (int k = 0; k < 4; ++k) qpos[3 + k] = root[k];
-  const int bodies = static_cast<int>(model.bodies.size());
-  for (int b = 0; b < bodies; ++b) {
-    const AntBody& body = model.bodies[b];
-    Vec3 pos;
-    Quat quat;
-    if (body.parent < 0) {
-      pos = {qpos[0], qpos[1], qpos[2]};
-      quat = root;
-    } else {
-      pos = add(pose.xpos[body.parent], rotate(pose.xrot[body.parent], body.pos));
-      quat = multiply(pose.xquat[body.parent], body.quat);
-      if (body.dof >= 0) {
-        // The rotation about the anchor moves the body's origin unless the anchor is at it.
-        const bool off_origin = body.anchor != Vec3{0, 0, 0};
-        const Vec3 offset = off_origin ? rotate(to_matrix(quat), body.anchor) : Vec3{0, 0, 0};
-        pose.hinge_anchor[b] = add(pos, offset);
-        const int q = body.qpos;
-        quat = multiply(quat, axis_angle(body.axis, qpos[q] - model.qpos0[q]));
-        if (off_origin) pos = add(pos, sub(offset, rotate(to_matrix(quat), body.anchor)));
-      }
-    }
-    normalize(quat);
-    pose.xpos[b] = pos;
-    pose.xquat[b] = quat;
-    pose.xrot[b] = to_matrix(quat);
-    pose.com[b] = add(pos, rotate(pose.xrot[b], body.ipos));
-    // The hinge turns about its own axis: the axis is the same before and after.
-    if (body.dof >= 0 && body.parent >= 0) pose.hinge_axis[b] = rotate(pose.xrot[b], body.axis);
-  }
-  const std::size_t geoms = model.ant_geoms.size();
-  pose.geom_pos.resize(geoms);
-  pose.geom_axis.resize(geoms);
-  for (std::size_t g = 0; g < geoms; ++g) {
-    const AntGeom& geom = model.ant_geoms[g];
-    const Mat3& r = pose.xrot[geom.body];
-    pose.geom_pos[g] = add(pose.xpos[geom.body], rotate(r, geom.pos));
-    if (geom.shape == AntShape::capsule) pose.geom_axis[g] = rotate(r, geom.axis);
-  }
-}
+namespace {
 
-void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose& pose, const double* qvel,
-                    const double* ctrl, AntSmooth& s) {
+// The smooth dynamics of the lanes' ants in their poses.
+void compute_smooth(const SoaAntModel& model, const AntTree& tree, const Lanes* qvel, const Lanes* ctrl,
+                    DynamicsLanes& s) {
+  const DynamicsLanes& pose = s;
   const int bodies = tree.bodies;
   s.point = pose.xpos[0];
-  const Vec3& p = s.point;
+  const L3& p = s.point;
 
   // Motions of the dofs about p: the free joint's translations along the
   // world axes, its rotations about the torso's axes, each hinge about its axis.
   for (int k = 0; k < 3; ++k) {
-    s.cdof[k] = {0, 0, 0, 0, 0, 0};
-    s.cdof[k][3 + k] = 1;
-    const Vec3 axis = column(pose.xrot[0], k);
+    s.cdof[k] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    s.cdof[k][3 + k] = 1.0;
+    const L3 axis = column(pose.xrot[0], k);
     s.cdof[3 + k] = spatial(axis, cross(axis, sub(p, pose.xpos[0])));
   }
   for (int b = 1; b < bodies; ++b) {
     const int dof = model.bodies[b].dof;
     if (dof < 0) continue;
-    const Vec3& axis = pose.hinge_axis[b];
+    const L3& axis = pose.hinge_axis[b];
     s.cdof[dof] = spatial(axis, cross(axis, sub(p, pose.hinge_anchor[b])));
   }
 
@@ -176,9 +221,9 @@ void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose
   // M(i, j) = cdof_j . (composite(body of i) cdof_i), j on i's path to the root
   // (the other entries stay 0 from the construction).
   for (int i = 0; i < kDofs; ++i) {
-    const Spatial force = composite[model.dof_body[i]].times(s.cdof[i]);
+    const LSpatial force = composite[model.dof_body[i]].times(s.cdof[i]);
     for (int j = i; j >= 0; j = tree.dof_parent[j]) {
-      const double value = dot6(s.cdof[j], force);
+      const Lanes value = dot6(s.cdof[j], force);
       s.mass[i * kDofs + j] = value;
       s.mass[j * kDofs + i] = value;
     }
@@ -189,15 +234,16 @@ void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose
   // as the world's upward acceleration. The free joint's translations are
   // fixed in the world (their cdof does not turn); every other dof turns
   // with the velocity it is carried by.
-  std::array<Spatial, kMaxBodies> acceleration, body_force;
+  std::array<LSpatial, kMaxBodies> acceleration, body_force;
+  const LSpatial zero = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int b = 0; b < bodies; ++b) {
     const AntBody& body = model.bodies[b];
-    Spatial v, a;
+    LSpatial v, a;
     if (body.parent < 0) {
-      v = {0, 0, 0, 0, 0, 0};
-      a = spatial({0, 0, 0}, scale(model.gravity, -1));
+      v = zero;
+      a = spatial(L3{0.0, 0.0, 0.0}, lanes_of(scale(model.gravity, -1.0)));
       for (int k = 0; k < 3; ++k) v = add6(v, scaled(s.cdof[k], qvel[k]));
-      Spatial turning = {0, 0, 0, 0, 0, 0};
+      LSpatial turning = zero;
       for (int k = 3; k < 6; ++k) turning = add6(turning, scaled(cross_motion(v, s.cdof[k]), qvel[k]));
       for (int k = 3; k < 6; ++k) v = add6(v, scaled(s.cdof[k], qvel[k]));
       a = add6(a, turning);
@@ -219,11 +265,48 @@ void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose
     s.force[i] = -dot6(s.cdof[i], body_force[model.dof_body[i]]) - model.damping[i] * qvel[i];
   for (std::size_t u = 0; u < model.motors.size(); ++u) {
     const Motor& motor = model.motors[u];
-    const double control = motor.ctrl_limited ? std::clamp(ctrl[u], motor.ctrl_lower, motor.ctrl_upper) : ctrl[u];
-    double force = motor.gain * control;
-    if (motor.force_limited) force = std::clamp(force, motor.force_lower, motor.force_upper);
+    const Lanes force = each_lane([&](int l) {
+      const double control =
+          motor.ctrl_limited ? std::clamp(ctrl[u][l], motor.ctrl_lower, motor.ctrl_upper) : ctrl[u][l];
+      const double force = motor.gain * control;
+      return motor.force_limited ? std::clamp(force, motor.force_lower, motor.force_upper) : force;
+    });
     s.force[motor.dof] += motor.gear * force;
   }
+}
+
+}  // namespace
+
+void compute_dynamics(const SoaAntModel& model, const AntTree& tree, int count, double* const qpos[],
+                      const double* const qvel[], const double* const ctrl[], DynamicsLanes& lanes) {
+  const int controls = static_cast<int>(model.motors.size());
+  Lanes positions[kPositions], velocities[kDofs], controls_in[kMaxMotors];
+  for (int l = 0; l < kLanes; ++l) {
+    const int ant = l < count ? l : 0;
+    for (int k = 0; k < kPositions; ++k) positions[k][l] = qpos[ant][k];
+    for (int k = 0; k < kDofs; ++k) velocities[k][l] = qvel[ant][k];
+    for (int k = 0; k < controls; ++k) controls_in[k][l] = ctrl[ant][k];
+  }
+  compute_pose(model, positions, lanes);
+  compute_smooth(model, tree, velocities, controls_in, lanes);
+  for (int l = 0; l < count; ++l)
+    for (int k = 3; k < 7; ++k) qpos[l][k] = positions[k][l];
+}
+
+void copy_lane(const DynamicsLanes& lanes, int lane, AntPose& pose, AntSmooth& smooth) {
+  const auto vec3 = [lane](const DynamicsLanes::L3& v) { return Vec3{v[0][lane], v[1][lane], v[2][lane]}; };
+  pose.torso = vec3(lanes.xpos[0]);
+  pose.geom_pos.resize(lanes.geom_pos.size());
+  pose.geom_axis.resize(lanes.geom_axis.size());
+  for (std::size_t g = 0; g < lanes.geom_pos.size(); ++g) {
+    pose.geom_pos[g] = vec3(lanes.geom_pos[g]);
+    pose.geom_axis[g] = vec3(lanes.geom_axis[g]);
+  }
+  smooth.point = vec3(lanes.point);
+  for (int k = 0; k < kDofs; ++k)
+    for (int c = 0; c < 6; ++c) smooth.cdof[k][c] = lanes.cdof[k][c][lane];
+  for (std::size_t k = 0; k < smooth.mass.size(); ++k) smooth.mass[k] = lanes.mass[k][lane];
+  for (int k = 0; k < kDofs; ++k) smooth.force[k] = lanes.force[k][lane];
 }
 
 void smooth_acceleration(const AntTree& tree, const AntSmooth& smooth, double* qacc) {

@@ -12,6 +12,8 @@
 #include <array>
 #include <vector>
 
+#include "tasks/antmaze/soa_ant_lanes.hpp"
+#include "tasks/antmaze/soa_ant_math.hpp"
 #include "tasks/antmaze/soa_ant_model.hpp"
 
 namespace serene::antmaze::soa {
@@ -50,31 +52,47 @@ struct AntTree {
   std::array<DofPath, kDofs> alone{};    // hinge dof k by itself
 };
 
-// Poses of one ant's bodies and geoms.
+// The kinematics and smooth dynamics of kLanes ants at once, lane by lane.
+struct DynamicsLanes {
+  using L3 = Vec3Of<Lanes>;
+  // Poses of the bodies and geoms.
+  std::array<L3, kMaxBodies> xpos{};
+  std::array<QuatOf<Lanes>, kMaxBodies> xquat{};
+  std::array<Mat3Of<Lanes>, kMaxBodies> xrot{};
+  std::array<L3, kMaxBodies> com{};  // centres of mass
+  std::array<L3, kMaxBodies> hinge_axis{}, hinge_anchor{};  // in the world
+  std::vector<L3> geom_pos;
+  std::vector<L3> geom_axis;  // capsules' axes
+  // The smooth dynamics.
+  L3 point{};                                                // p
+  std::array<std::array<Lanes, 6>, kDofs> cdof{};            // each dof's motion about p
+  std::array<std::array<Lanes, 6>, kMaxBodies> velocity{};   // each body's, about p
+  std::array<Lanes, kDofs * kDofs> mass{};                   // M, armature included
+  std::array<Lanes, kDofs> force{};                          // f: motors, damping, minus bias (gravity, Coriolis)
+};
+
+// What the narrow phase reads of one ant's pose, and the rows and the solve
+// of its smooth dynamics (copy_lane).
 struct AntPose {
-  std::array<Vec3, kMaxBodies> xpos{};
-  std::array<Quat, kMaxBodies> xquat{};
-  std::array<Mat3, kMaxBodies> xrot{};
-  std::array<Vec3, kMaxBodies> com{};  // centres of mass
-  std::array<Vec3, kMaxBodies> hinge_axis{}, hinge_anchor{};  // in the world
-  std::vector<Vec3> geom_pos;
-  std::vector<Vec3> geom_axis;  // capsules' axes
+  Vec3 torso{};
+  std::vector<Vec3> geom_pos, geom_axis;
 };
-
-// Normalises the torso's quaternion in qpos (as MuJoCo's kinematics does), then the poses.
-void compute_pose(const SoaAntModel& model, double* qpos, AntPose& pose);
-
-// One evaluation's smooth dynamics.
 struct AntSmooth {
-  Vec3 point{};                          // p
-  std::array<Spatial, kDofs> cdof{};     // each dof's motion about p
-  std::array<Spatial, kMaxBodies> velocity{};  // each body's, about p
-  DofMatrix mass{};                      // M, armature included
-  std::array<double, kDofs> force{};     // f: motors, damping, minus bias (gravity, Coriolis)
+  Vec3 point{};
+  std::array<Spatial, kDofs> cdof{};
+  DofMatrix mass{};
+  std::array<double, kDofs> force{};
 };
 
-void compute_smooth(const SoaAntModel& model, const AntTree& tree, const AntPose& pose, const double* qvel,
-                    const double* ctrl, AntSmooth& smooth);
+// The dynamics of kLanes ants, lane l the ant of qpos[l], qvel[l], ctrl[l]:
+// each lane's numbers are those of the ant alone (soa_ant_lanes.hpp).
+// Normalises each qpos's torso quaternion in place (as MuJoCo's kinematics
+// does); `count` (1 .. kLanes) lanes hold ants, the others repeat lane 0 and
+// write nothing back.
+void compute_dynamics(const SoaAntModel& model, const AntTree& tree, int count, double* const qpos[],
+                      const double* const qvel[], const double* const ctrl[], DynamicsLanes& lanes);
+// Lane l of the group, for the narrow phase and the solve.
+void copy_lane(const DynamicsLanes& lanes, int lane, AntPose& pose, AntSmooth& smooth);
 
 // The velocity Jacobian (3 x kDofs, row-major) of the point `world_point`
 // fixed to ant body `body`.

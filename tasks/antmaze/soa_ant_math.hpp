@@ -10,11 +10,37 @@ namespace serene::antmaze::soa {
 
 constexpr double kMinValue = 1e-15;  // MuJoCo's mjMINVAL
 
-inline Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 scale(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross(const Vec3& a, const Vec3& b) {
+// The vector helpers serve one ant (double) and kLanes ants at once (Lanes,
+// soa_ant_lanes.hpp), with the same arithmetic.
+template <class T>
+using Vec3Of = std::array<T, 3>;
+template <class T>
+using QuatOf = std::array<T, 4>;
+template <class T>
+using Mat3Of = std::array<T, 9>;
+template <class T>
+struct Same {  // keeps a parameter out of template deduction
+  using type = T;
+};
+
+template <class T>
+inline Vec3Of<T> add(const Vec3Of<T>& a, const typename Same<Vec3Of<T>>::type& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+template <class T>
+inline Vec3Of<T> sub(const Vec3Of<T>& a, const typename Same<Vec3Of<T>>::type& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+template <class T>
+inline Vec3Of<T> scale(const Vec3Of<T>& a, const typename Same<T>::type& s) {
+  return {a[0] * s, a[1] * s, a[2] * s};
+}
+template <class T>
+inline T dot(const Vec3Of<T>& a, const typename Same<Vec3Of<T>>::type& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class T>
+inline Vec3Of<T> cross(const Vec3Of<T>& a, const typename Same<Vec3Of<T>>::type& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
@@ -30,17 +56,23 @@ inline double normalize(Vec3& a) {
   return n;
 }
 
-inline Vec3 rotate(const Mat3& r, const Vec3& v) {
+template <class T>
+inline Vec3Of<T> rotate(const Mat3Of<T>& r, const typename Same<Vec3Of<T>>::type& v) {
   return {r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[3] * v[0] + r[4] * v[1] + r[5] * v[2],
           r[6] * v[0] + r[7] * v[1] + r[8] * v[2]};
 }
-inline Vec3 rotate_back(const Mat3& r, const Vec3& v) {  // by the transpose
+template <class T>
+inline Vec3Of<T> rotate_back(const Mat3Of<T>& r, const typename Same<Vec3Of<T>>::type& v) {  // by the transpose
   return {r[0] * v[0] + r[3] * v[1] + r[6] * v[2], r[1] * v[0] + r[4] * v[1] + r[7] * v[2],
           r[2] * v[0] + r[5] * v[1] + r[8] * v[2]};
 }
-inline Vec3 column(const Mat3& r, int k) { return {r[k], r[3 + k], r[6 + k]}; }
+template <class T>
+inline Vec3Of<T> column(const Mat3Of<T>& r, int k) {
+  return {r[k], r[3 + k], r[6 + k]};
+}
 
-inline Quat multiply(const Quat& a, const Quat& b) {
+template <class T>
+inline QuatOf<T> multiply(const QuatOf<T>& a, const typename Same<QuatOf<T>>::type& b) {
   return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
           a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
 }
@@ -58,10 +90,11 @@ inline Quat axis_angle(const Vec3& axis, double angle) {
   const double s = std::sin(angle * 0.5);
   return {std::cos(angle * 0.5), axis[0] * s, axis[1] * s, axis[2] * s};
 }
-inline Mat3 to_matrix(const Quat& q) {
-  const double q00 = q[0] * q[0], q01 = q[0] * q[1], q02 = q[0] * q[2], q03 = q[0] * q[3];
-  const double q11 = q[1] * q[1], q12 = q[1] * q[2], q13 = q[1] * q[3];
-  const double q22 = q[2] * q[2], q23 = q[2] * q[3], q33 = q[3] * q[3];
+template <class T>
+inline Mat3Of<T> to_matrix(const QuatOf<T>& q) {
+  const T q00 = q[0] * q[0], q01 = q[0] * q[1], q02 = q[0] * q[2], q03 = q[0] * q[3];
+  const T q11 = q[1] * q[1], q12 = q[1] * q[2], q13 = q[1] * q[3];
+  const T q22 = q[2] * q[2], q23 = q[2] * q[3], q33 = q[3] * q[3];
   return {q00 + q11 - q22 - q33, 2 * (q12 - q03), 2 * (q13 + q02), 2 * (q12 + q03), q00 - q11 + q22 - q33,
           2 * (q23 - q01),       2 * (q13 - q02), 2 * (q23 + q01), q00 - q11 - q22 + q33};
 }

@@ -181,6 +181,7 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
   }
   for (int i = 0; i < kPositions; ++i) qpos0[i] = m.qpos0[i];
 
+  if (m.nu > kMaxMotors) unsupported("more than " + std::to_string(kMaxMotors) + " actuators");
   for (int u = 0; u < m.nu; ++u) {
     if (m.actuator_trntype[u] != mjTRN_JOINT || m.actuator_dyntype[u] != mjDYN_NONE ||
         m.actuator_gaintype[u] != mjGAIN_FIXED || m.actuator_biastype[u] != mjBIAS_NONE)
@@ -288,6 +289,10 @@ SoaAntModel::SoaAntModel(const mjModel& m) {
                  std::max(m.geom_gap[g1], m.geom_gap[g2]), solref, solimp);
       }
   }
+  pair_words = (pairs.size() + 63) / 64;
+  world_pair_bits.assign(world_geoms.size() * pair_words, 0);
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    world_pair_bits[pairs[p].world_geom * pair_words + p / 64] |= std::uint64_t{1} << (p % 64);
 }
 
 }  // namespace serene::antmaze::soa

@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace serene::antmaze::soa {
 constexpr int kDofs = 14;      // the free torso (6) and 8 hinges
 constexpr int kPositions = 15; // the free joint's quaternion makes 7 of 6
 constexpr int kMaxBodies = 16; // the ant's jointed bodies
+constexpr int kMaxMotors = 16;
 
 using Vec3 = std::array<double, 3>;
 using Quat = std::array<double, 4>;  // w, x, y, z
@@ -116,6 +118,11 @@ class SoaAntModel {
   std::vector<AntGeom> ant_geoms;
   std::vector<WorldGeom> world_geoms;
   std::vector<ContactPair> pairs;
+  // Each world geom's pairs as bits (pair p is bit p % 64 of word p / 64; world
+  // geom w's words from w * pair_words): the narrow phase visits only the
+  // pairs of the world geoms near the ant.
+  std::size_t pair_words = 0;
+  std::vector<std::uint64_t> world_pair_bits;
 };
 
 }  // namespace serene::antmaze::soa
