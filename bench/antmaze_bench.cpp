@@ -158,27 +158,35 @@ BENCHMARK(BM_AntmazeEpisodesVsBareMjStep)
     ->Unit(benchmark::kMillisecond);
 
 // The physics alone for callgrind: 300 control steps (1 500 physics steps)
-// of one ant under recorded controls, on the SoA backend or by mj_step on the
-// original's box walls, `episodes` times in one iteration: the instruction
-// counts of the runs with 2 and 1 episodes differ by what 1 500 physics
-// steps cost, the set-up cancelling out.
+// of `ants` ants under their recorded controls, on the SoA backend (stepped
+// together, as a tile is) or by mj_step on the original's box walls (one
+// after another), `episodes` times in one iteration: the instruction counts
+// of the runs with 2 and 1 episodes differ by what 1 500 physics steps of
+// the ants cost, the set-up cancelling out.
 void BM_AntmazePhysicsAlone(benchmark::State& state) {
-  const GenomeMatrix genomes = random_genomes(1);
-  const ResetNoise noise = draw_reset_noise(kSeed);
-  const std::vector<double> controls = recorded_controls(genomes, noise)[0];
   const bool soa_backend = state.range(0) == 1;
+  const std::size_t ants = static_cast<std::size_t>(state.range(1));
+  const GenomeMatrix genomes = random_genomes(ants);
+  const ResetNoise noise = draw_reset_noise(kSeed);
+  const std::vector<std::vector<double>> controls = recorded_controls(genomes, noise);
   auto soa_model = std::make_shared<const soa::SoaAntModel>(*shipped_model()->compiled());
-  soa::SoaAntBatch ant(soa_model, 1, &noise, kFrameSkip);
+  soa::SoaAntBatch batch(soa_model, ants, &noise, kFrameSkip);
+  std::vector<std::size_t> ids(ants);
+  for (std::size_t i = 0; i < ants; ++i) ids[i] = i;
+  std::vector<double> step_controls(ants * kMotors);
   const mjModel* boxes = box_walls_model()->compiled();
   mjData* d = mj_makeData(boxes);
   const auto soa_episode = [&] {
-    const double* ctrl = controls.data();
-    ant.reset();
-    for (int step = 0; step < kBenchSteps; ++step, ctrl += kMotors) ant.step(0, ctrl);
-    benchmark::DoNotOptimize(ant.torso_x(0));
+    batch.reset();
+    for (int step = 0; step < kBenchSteps; ++step) {
+      for (std::size_t i = 0; i < ants; ++i)
+        std::copy_n(&controls[i][step * kMotors], kMotors, &step_controls[i * kMotors]);
+      batch.step_together(ids.data(), ants, step_controls.data());
+    }
+    benchmark::DoNotOptimize(batch.torso_x(0));
   };
-  const auto mujoco_episode = [&] {
-    const double* ctrl = controls.data();
+  const auto mujoco_episode = [&](std::size_t ant) {
+    const double* ctrl = controls[ant].data();
     mj_resetData(boxes, d);
     for (int q = 0; q < kPositions; ++q) d->qpos[q] += noise.qpos[q];
     for (int v = 0; v < kVelocities; ++v) d->qvel[v] += noise.qvel[v];
@@ -190,14 +198,21 @@ void BM_AntmazePhysicsAlone(benchmark::State& state) {
     benchmark::DoNotOptimize(d->qpos[0]);
   };
   for (auto _ : state)
-    for (int episode = 0; episode < state.range(1); ++episode) soa_backend ? soa_episode() : mujoco_episode();
+    for (int episode = 0; episode < state.range(2); ++episode) {
+      if (soa_backend) {
+        soa_episode();
+      } else {
+        for (std::size_t ant = 0; ant < ants; ++ant) mujoco_episode(ant);
+      }
+    }
   mj_deleteData(d);
   state.counters["physics_steps/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * state.range(1)) * kBenchSteps * kFrameSkip, benchmark::Counter::kIsRate);
+      static_cast<double>(state.iterations() * state.range(2) * state.range(1)) * kBenchSteps * kFrameSkip,
+      benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AntmazePhysicsAlone)
-    ->ArgNames({"soa", "episodes"})
-    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"soa", "ants", "episodes"})
+    ->ArgsProduct({{0, 1}, {1, 4}, {1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -77,10 +77,10 @@ TEST(SoaAnt, DynamicsMatchMujocoOnRandomStates) {
     mj_forward(m, d);
     double warm[kDofs] = {0}, qacc[kDofs], qacc_smooth[kDofs];
     ASSERT_TRUE(forward(model, tree, s.qpos, s.qvel, s.ctrl, warm, qacc, scratch));
-    smooth_acceleration(tree, scratch.smooth, qacc_smooth);
+    smooth_acceleration(tree, scratch.lanes, 0, qacc_smooth);
     double full_mass[kDofs * kDofs];
     mj_fullM(m, full_mass, d->qM);
-    for (int k = 0; k < kDofs * kDofs; ++k) ASSERT_NEAR(scratch.smooth.mass[k], full_mass[k], 1e-12) << k;
+    for (int k = 0; k < kDofs * kDofs; ++k) ASSERT_NEAR(scratch.lanes.mass[k][0], full_mass[k], 1e-12) << k;
     for (int k = 0; k < kDofs; ++k) {
       ASSERT_NEAR(qacc_smooth[k], d->qacc_smooth[k], 1e-10 * (1 + std::fabs(d->qacc_smooth[k]))) << k;
       ASSERT_NEAR(qacc[k], d->qacc[k], 1e-7 * (1 + std::fabs(d->qacc[k]))) << k;
@@ -91,7 +91,7 @@ TEST(SoaAnt, DynamicsMatchMujocoOnRandomStates) {
       with_wall_contacts += !d->contact[c].exclude && m->geom_type[d->contact[c].geom2] == mjGEOM_BOX;
     }
     ASSERT_EQ(static_cast<int>(scratch.contacts.size()), contacts);
-    ASSERT_EQ(scratch.rows.count, d->nefc);
+    ASSERT_EQ(scratch.rows[0].count, d->nefc);
     for (int r = 0; r < d->nefc; ++r) with_limits += d->efc_type[r] == mjCNSTR_LIMIT_JOINT;
   }
   // The states exercise what they are meant to.
@@ -233,7 +233,7 @@ double free_flight_drift(double timestep, bool gravity) {
   const int steps = static_cast<int>(std::lround(1.0 / timestep));
   for (int step = 0; step < steps; ++step) {
     EXPECT_TRUE(rk4_step(model, tree, qpos, qvel, ctrl, warm, scratch));
-    EXPECT_EQ(scratch.rows.count, 0);  // no contact, no limit
+    EXPECT_EQ(scratch.rows[0].count, 0);  // no contact, no limit
   }
   const Motion after = motion_of(model, tree, qpos, qvel);
   double mass = 0;

@@ -44,16 +44,21 @@ void forward(const SoaAntModel& model, const AntTree& tree, AntInGroup* ants, in
     ctrl[l] = ants[l].ctrl;
   }
   compute_dynamics(model, tree, count, qpos, qvel, ctrl, s.lanes);
+  const double* warm[kLanes] = {};
   for (int l = 0; l < count; ++l) {
-    AntInGroup& ant = ants[l];
     copy_lane(s.lanes, l, s.pose, s.smooth);
     collide(model, s.pose, s.contacts);
-    build_rows(model, s.smooth, tree, ant.qpos, ant.qvel, s.contacts, s.rows);
-    if (solve_constraints(tree, s.smooth, s.rows, ant.warm, qacc[l], s.solver) < 0) {
-      ant.ok = false;
+    build_rows(model, s.smooth, tree, ants[l].qpos, ants[l].qvel, s.contacts, s.rows[l]);
+    warm[l] = ants[l].warm;
+  }
+  int iterations[kLanes];
+  solve_constraints(tree, s.lanes, count, s.rows, warm, qacc, iterations, s.solver);
+  for (int l = 0; l < count; ++l) {
+    if (iterations[l] < 0) {
+      ants[l].ok = false;
       continue;
     }
-    std::copy_n(qacc[l], kDofs, ant.warm);
+    std::copy_n(qacc[l], kDofs, ants[l].warm);
   }
 }
 

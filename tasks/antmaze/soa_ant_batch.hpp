@@ -12,16 +12,16 @@
 
 namespace serene::antmaze::soa {
 
-// One forward evaluation's scratch: the group's dynamics lane by lane, then,
-// ant by ant, its pose and dynamics, contacts, rows and solve (after a
-// forward, those of the group's last ant).
+// One forward evaluation's scratch: the group's dynamics lane by lane; ant by
+// ant, its pose and dynamics for its contacts (after a forward, the group's
+// last ant's); each ant's rows and solve.
 struct ForwardScratch {
   DynamicsLanes lanes;
   AntPose pose;
   AntSmooth smooth;
   std::vector<Contact> contacts;
-  ConstraintRows rows;
-  SolverScratch solver;
+  ConstraintRows rows[kLanes];
+  SolverScratch solver[kLanes];
 };
 
 // One ant of a group stepped together: its state, its controls, its solver's

@@ -305,14 +305,15 @@ void copy_lane(const DynamicsLanes& lanes, int lane, AntPose& pose, AntSmooth& s
   smooth.point = vec3(lanes.point);
   for (int k = 0; k < kDofs; ++k)
     for (int c = 0; c < 6; ++c) smooth.cdof[k][c] = lanes.cdof[k][c][lane];
-  for (std::size_t k = 0; k < smooth.mass.size(); ++k) smooth.mass[k] = lanes.mass[k][lane];
-  for (int k = 0; k < kDofs; ++k) smooth.force[k] = lanes.force[k][lane];
 }
 
-void smooth_acceleration(const AntTree& tree, const AntSmooth& smooth, double* qacc) {
-  DofMatrix factor = smooth.mass;
+void smooth_acceleration(const AntTree& tree, const DynamicsLanes& lanes, int lane, double* qacc) {
+  DofMatrix factor;
+  double force[kDofs];
+  for (std::size_t k = 0; k < factor.size(); ++k) factor[k] = lanes.mass[k][lane];
+  for (int k = 0; k < kDofs; ++k) force[k] = lanes.force[k][lane];
   tree_factor(tree, factor);
-  tree_solve(tree, factor, smooth.force.data(), qacc);
+  tree_solve(tree, factor, force, qacc);
 }
 
 void point_jacobian(const AntTree& tree, const AntSmooth& smooth, int body, const Vec3& world_point, double* jacobian) {
@@ -324,86 +325,84 @@ void point_jacobian(const AntTree& tree, const AntSmooth& smooth, int body, cons
     for (int k = 0; k < 3; ++k) jacobian[k * kDofs + j] = v[k];
   };
   const DofPath& path = tree.moving[body];
-  for (int p = 0; p < path.hinge_count; ++p) column(path.hinges[p]);
-  for (int j = 0; j < path.torso; ++j) column(j);
+  for_hinges(path, column);
+  for_torso(path.torso, column);
 }
 
 // Featherstone's LTDL: row k's entries are dof k's ancestors, whose own
 // ancestors are the rest of k's path, so the elimination stays on the tree.
-void tree_factor(const AntTree& tree, DofMatrix& a) {
+template <class T>
+void tree_factor(const AntTree& tree, std::array<T, kDofs * kDofs>& a) {
   for (int k = kDofs - 1; k >= 0; --k) {
-    double* row_k = &a[k * kDofs];
+    T* row_k = &a[k * kDofs];
     const DofPath& up = tree.above[k];
-    const double inverse_pivot = 1 / row_k[k];
-    for (int p = 0; p < up.hinge_count; ++p) {
+    const int hinges = up.hinge_count, torso = up.torso;
+    const T inverse_pivot = 1 / row_k[k];
+    for_count(hinges, [&](int p) {
       const int i = up.hinges[p];
-      double* row_i = &a[i * kDofs];
-      const double ratio = row_k[i] * inverse_pivot;
+      T* row_i = &a[i * kDofs];
+      const T ratio = row_k[i] * inverse_pivot;
       row_i[i] -= ratio * row_k[i];
-      for (int q = p + 1; q < up.hinge_count; ++q) row_i[up.hinges[q]] -= ratio * row_k[up.hinges[q]];
-      for_torso(up.torso, [&](int j) { row_i[j] -= ratio * row_k[j]; });
+      for_count(hinges - 1 - p, [&](int r) {
+        const int q = up.hinges[p + 1 + r];
+        row_i[q] -= ratio * row_k[q];
+      });
+      for_torso(torso, [&](int j) { row_i[j] -= ratio * row_k[j]; });
       row_k[i] = ratio;
-    }
-    const auto eliminate = [&](int i, auto lower) {
-      double* row_i = &a[i * kDofs];
-      const double ratio = row_k[i] * inverse_pivot;
-      lower([&](int j) { row_i[j] -= ratio * row_k[j]; });
+    });
+    for_count_down(torso, [&](int i) {
+      T* row_i = &a[i * kDofs];
+      const T ratio = row_k[i] * inverse_pivot;
+      for_count(i + 1, [&](int j) { row_i[j] -= ratio * row_k[j]; });
       row_k[i] = ratio;
-    };
-    if (up.torso == 6) {  // every hinge's: unrolled whole
-#pragma GCC unroll 6
-      for (int i = 5; i >= 0; --i)
-        eliminate(i, [i](const auto& f) {
-#pragma GCC unroll 6
-          for (int j = 0; j <= i; ++j) f(j);
-        });
-    } else {
-      for (int i = up.torso - 1; i >= 0; --i)
-        eliminate(i, [i](const auto& f) {
-          for (int j = 0; j <= i; ++j) f(j);
-        });
-    }
+    });
   }
 }
 
-void tree_solve(const AntTree& tree, const DofMatrix& f, const double* b, double* x) {
+template <class T>
+void tree_solve(const AntTree& tree, const std::array<T, kDofs * kDofs>& f, const T* b, T* x) {
   std::copy_n(b, kDofs, x);
   for (int k = kDofs - 1; k >= 0; --k) {  // x = L'^-1 b
-    const double* row_k = &f[k * kDofs];
+    const T* row_k = &f[k * kDofs];
     const DofPath& up = tree.above[k];
-    const double xk = x[k];
-    for (int p = 0; p < up.hinge_count; ++p) x[up.hinges[p]] -= row_k[up.hinges[p]] * xk;
+    const T xk = x[k];
+    for_hinges(up, [&](int i) { x[i] -= row_k[i] * xk; });
     for_torso(up.torso, [&](int j) { x[j] -= row_k[j] * xk; });
   }
   for (int k = 0; k < kDofs; ++k) x[k] /= f[k * kDofs + k];
   for (int k = 0; k < kDofs; ++k) {  // x = L^-1 x
-    const double* row_k = &f[k * kDofs];
+    const T* row_k = &f[k * kDofs];
     const DofPath& up = tree.above[k];
-    double sum = x[k];
-    for (int p = 0; p < up.hinge_count; ++p) sum -= row_k[up.hinges[p]] * x[up.hinges[p]];
+    T sum = x[k];
+    for_hinges(up, [&](int i) { sum -= row_k[i] * x[i]; });
     for_torso(up.torso, [&](int j) { sum -= row_k[j] * x[j]; });
     x[k] = sum;
   }
 }
 
-void tree_multiply(const AntTree& tree, const DofMatrix& a, const double* x, double* result) {
+template <class T>
+void tree_multiply(const AntTree& tree, const std::array<T, kDofs * kDofs>& a, const T* x, T* result) {
   for (int k = 0; k < kDofs; ++k) result[k] = a[k * kDofs + k] * x[k];
   for (int k = 0; k < kDofs; ++k) {
-    const double* row_k = &a[k * kDofs];
+    const T* row_k = &a[k * kDofs];
     const DofPath& up = tree.above[k];
-    const double xk = x[k];
-    double sum = 0;
-    for (int p = 0; p < up.hinge_count; ++p) {
-      const int i = up.hinges[p];
+    const T xk = x[k];
+    T sum = 0.0;
+    const auto term = [&](int i) {
       sum += row_k[i] * x[i];
       result[i] += row_k[i] * xk;
-    }
-    for_torso(up.torso, [&](int j) {
-      sum += row_k[j] * x[j];
-      result[j] += row_k[j] * xk;
-    });
+    };
+    for_hinges(up, term);
+    for_torso(up.torso, term);
     result[k] += sum;
   }
 }
+
+template void tree_factor(const AntTree&, DofMatrix&);
+template void tree_factor(const AntTree&, std::array<Lanes, kDofs * kDofs>&);
+template void tree_solve(const AntTree&, const DofMatrix&, const double*, double*);
+template void tree_solve(const AntTree&, const std::array<Lanes, kDofs * kDofs>&, const Lanes*, Lanes*);
+template void tree_multiply(const AntTree&, const DofMatrix&, const double*, double*);
+template void tree_multiply(const AntTree&, const std::array<Lanes, kDofs * kDofs>&, const Lanes*, Lanes*);
 
 }  // namespace serene::antmaze::soa

@@ -30,16 +30,24 @@ struct DofPath {
   int torso = 0;
 };
 
-// f(j) for the torso dofs j = 0 .. torso - 1 of a path: unrolled for the
-// whole torso, as every hinge's path has it.
+// f(0), f(1), ..., f(n - 1) in that order; down: f(n - 1), ..., f(0).
+template <class F>
+inline void for_count(int n, const F& f) {
+  for (int k = 0; k < n; ++k) f(k);
+}
+template <class F>
+inline void for_count_down(int n, const F& f) {
+  for (int k = n - 1; k >= 0; --k) f(k);
+}
+
+// f(j) for the torso dofs j = 0 .. torso - 1 of a path, and for its hinge dofs, deepest first.
 template <class F>
 inline void for_torso(int torso, const F& f) {
-  if (torso == 6) {
-#pragma GCC unroll 6
-    for (int j = 0; j < 6; ++j) f(j);
-  } else {
-    for (int j = 0; j < torso; ++j) f(j);
-  }
+  for_count(torso, f);
+}
+template <class F>
+inline void for_hinges(const DofPath& path, const F& f) {
+  for_count(path.hinge_count, [&](int p) { f(path.hinges[p]); });
 }
 
 // What the tree tells of itself once.
@@ -71,8 +79,8 @@ struct DynamicsLanes {
   std::array<Lanes, kDofs> force{};                          // f: motors, damping, minus bias (gravity, Coriolis)
 };
 
-// What the narrow phase reads of one ant's pose, and the rows and the solve
-// of its smooth dynamics (copy_lane).
+// What the narrow phase reads of one ant's pose, and the rows of its smooth
+// dynamics (copy_lane); the solve reads M and f from the lanes.
 struct AntPose {
   Vec3 torso{};
   std::vector<Vec3> geom_pos, geom_axis;
@@ -80,8 +88,6 @@ struct AntPose {
 struct AntSmooth {
   Vec3 point{};
   std::array<Spatial, kDofs> cdof{};
-  DofMatrix mass{};
-  std::array<double, kDofs> force{};
 };
 
 // The dynamics of kLanes ants, lane l the ant of qpos[l], qvel[l], ctrl[l]:
@@ -91,21 +97,25 @@ struct AntSmooth {
 // write nothing back.
 void compute_dynamics(const SoaAntModel& model, const AntTree& tree, int count, double* const qpos[],
                       const double* const qvel[], const double* const ctrl[], DynamicsLanes& lanes);
-// Lane l of the group, for the narrow phase and the solve.
+// Lane l of the group, for the narrow phase and the rows.
 void copy_lane(const DynamicsLanes& lanes, int lane, AntPose& pose, AntSmooth& smooth);
 
 // The velocity Jacobian (3 x kDofs, row-major) of the point `world_point`
 // fixed to ant body `body`.
 void point_jacobian(const AntTree& tree, const AntSmooth& smooth, int body, const Vec3& world_point, double* jacobian);
 
-// The unconstrained acceleration M^-1 f (MuJoCo's qacc_smooth).
-void smooth_acceleration(const AntTree& tree, const AntSmooth& smooth, double* qacc);
+// The unconstrained acceleration M^-1 f (MuJoCo's qacc_smooth) of lane l.
+void smooth_acceleration(const AntTree& tree, const DynamicsLanes& lanes, int lane, double* qacc);
 
 // A = L' D L in place for an SPD matrix with the tree's sparsity (L unit
 // lower triangular in the strict lower part, D on the diagonal), its solve,
-// and the product A x, each touching only the tree's entries.
-void tree_factor(const AntTree& tree, DofMatrix& a);
-void tree_solve(const AntTree& tree, const DofMatrix& factor, const double* b, double* x);
-void tree_multiply(const AntTree& tree, const DofMatrix& a, const double* x, double* result);
+// and the product A x, each touching only the tree's entries (the lower
+// triangle's: A is symmetric). For one ant (T = double) or for lanes of ants.
+template <class T>
+void tree_factor(const AntTree& tree, std::array<T, kDofs * kDofs>& a);
+template <class T>
+void tree_solve(const AntTree& tree, const std::array<T, kDofs * kDofs>& factor, const T* b, T* x);
+template <class T>
+void tree_multiply(const AntTree& tree, const std::array<T, kDofs * kDofs>& a, const T* x, T* result);
 
 }  // namespace serene::antmaze::soa

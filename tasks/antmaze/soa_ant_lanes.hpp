@@ -36,6 +36,7 @@ inline Lanes operator-(const Lanes& a) { return each_lane([&](int l) { return -a
 inline Lanes& operator+=(Lanes& a, const Lanes& b) { return a = a + b; }
 inline Lanes& operator-=(Lanes& a, const Lanes& b) { return a = a - b; }
 inline Lanes& operator*=(Lanes& a, const Lanes& b) { return a = a * b; }
+inline Lanes& operator/=(Lanes& a, const Lanes& b) { return a = a / b; }
 
 inline Lanes sqrt(const Lanes& a) { return each_lane([&](int l) { return std::sqrt(a.v[l]); }); }
 // where(a < b, x, y): x in the lanes where a < b, y in the others.

@@ -1,6 +1,7 @@
 #include "tasks/antmaze/soa_ant_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -34,6 +35,8 @@ Softness softness(const mjModel& m, const mjtNum* solref, const mjtNum* solimp, 
   s.width = std::max(0.0, solimp[2]);
   s.mid = std::min(mjMAXIMP, std::max(mjMINIMP, solimp[3]));
   s.power = std::max(1.0, solimp[4]);
+  s.below_mid_scale = 1 / std::pow(s.mid, s.power - 1);
+  s.above_mid_scale = 1 / std::pow(1 - s.mid, s.power - 1);
   s.stiffness = 1 / std::max(mjMINVAL, s.imp_max * s.imp_max * timeconst * timeconst * dampratio * dampratio);
   s.damping = 2 / std::max(mjMINVAL, s.imp_max * timeconst);
   return s;

@@ -30,6 +30,8 @@ struct Softness {
   double stiffness = 0;  // K = 1 / (dmax^2 timeconst^2 dampratio^2)
   double damping = 0;    // B = 2 / (dmax timeconst)
   double imp_min = 0, imp_max = 0, width = 0, mid = 0, power = 0;  // solimp
+  // The sigmoid's factors either side of mid, 1 / mid^(power - 1) and 1 / (1 - mid)^(power - 1).
+  double below_mid_scale = 1, above_mid_scale = 1;
 };
 
 // A moving body of the ant, in MuJoCo's order (parents first). Body 0 is the

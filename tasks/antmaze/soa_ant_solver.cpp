@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "tasks/antmaze/soa_ant_math.hpp"
 
@@ -15,8 +16,9 @@ constexpr int kMaxNewtonIterations = 100;  // MuJoCo's default; a few suffice
 // J v over the row's dofs only.
 double path_dot(const DofPath& path, const double* row, const double* v) {
   double sum = 0;
-  for (int p = 0; p < path.hinge_count; ++p) sum += row[path.hinges[p]] * v[path.hinges[p]];
-  for_torso(path.torso, [&](int j) { sum += row[j] * v[j]; });
+  const auto term = [&](int j) { sum += row[j] * v[j]; };
+  for_hinges(path, term);
+  for_torso(path.torso, term);
   return sum;
 }
 
@@ -46,9 +48,9 @@ double impedance(const Softness& s, double pos, double margin) {
   if (s.power == 1) {
     y = x;
   } else if (x <= s.mid) {
-    y = 1 / std::pow(s.mid, s.power - 1) * std::pow(x, s.power);
+    y = s.below_mid_scale * std::pow(x, s.power);
   } else {
-    y = 1 - 1 / std::pow(1 - s.mid, s.power - 1) * std::pow(1 - x, s.power);
+    y = 1 - s.above_mid_scale * std::pow(1 - x, s.power);
   }
   return s.imp_min + y * (s.imp_max - s.imp_min);
 }
@@ -80,7 +82,7 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
     // Only the path's entries: the others are 0 in every row (point's, row's and frame_rows' stay so).
     const double sign = pair.ant_first ? -1 : 1;
     const auto on_path = [&](const auto& f) {
-      for (int p = 0; p < dofs.hinge_count; ++p) f(dofs.hinges[p]);
+      for_hinges(dofs, f);
       for_torso(dofs.torso, f);
     };
     on_path([&](int k) {
@@ -110,102 +112,172 @@ void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree
   }
 }
 
-int solve_constraints(const AntTree& tree, const AntSmooth& smooth, const ConstraintRows& rows, const double* warm,
-                      double* qacc, SolverScratch& s) {
-  const int n = rows.count;
-  if (n == 0) {
-    smooth_acceleration(tree, smooth, qacc);
-    return 0;
-  }
-  s.jar.resize(n);
-  s.direction_rows.resize(n);
-  s.breaks.resize(n);
-  s.order.resize(n);
-  s.active.resize(n);
-  const auto row = [&](int i) { return rows.jacobian.data() + static_cast<std::size_t>(i) * kDofs; };
-  const auto row_dot = [&](int i, const double* v) { return path_dot(*rows.dofs[i], row(i), v); };
-  std::copy_n(warm, kDofs, qacc);
-  for (int i = 0; i < n; ++i) s.jar[i] = row_dot(i, qacc) - rows.aref[i];
+namespace {
 
-  DofMatrix hessian;
-  double gradient[kDofs], direction[kDofs], mass_qacc[kDofs], mass_direction[kDofs];
-  tree_multiply(tree, smooth.mass, qacc, mass_qacc);
-  for (int iteration = 1; iteration <= kMaxNewtonIterations; ++iteration) {
-    // Gradient M a - f + J' D jar and Hessian M + J' D J on the rows active now (J a < aref).
-    for (int k = 0; k < kDofs; ++k) gradient[k] = mass_qacc[k] - smooth.force[k];
-    hessian = smooth.mass;
-    for (int r = 0; r < n; ++r) {
-      s.active[r] = s.jar[r] < 0;
-      if (!s.active[r]) continue;
+// One ant's Newton iterations around the shared factor and solves: the
+// gradient M a - f + J' D jar and the Hessian's rows on the rows active now
+// (J a < aref); then, given the Newton direction, the exact line search.
+class AntNewton {
+ public:
+  AntNewton(const DynamicsLanes& lanes, int lane, const ConstraintRows& rows, const double* warm, double* qacc,
+            SolverScratch& s)
+      : lanes_(lanes), lane_(lane), rows_(rows), qacc_(qacc), s_(s) {
+    const int n = rows.count;
+    s.jar.resize(n);
+    s.direction_rows.resize(n);
+    s.breaks.resize(n);
+    s.order.resize(n);
+    s.active.resize(n);
+    std::copy_n(warm, kDofs, qacc);
+    for (int i = 0; i < n; ++i) s.jar[i] = row_dot(i, qacc) - rows.aref[i];
+  }
+
+  // The ant's gradient, and its rows' terms added to lane l of the Hessian (M there already).
+  void gradient_and_hessian(std::array<Lanes, kDofs * kDofs>& hessian, Lanes* gradient_lanes) {
+    const int l = lane_;
+    for (int k = 0; k < kDofs; ++k) gradient_[k] = mass_qacc_[k] - lanes_.force[k][l];
+    for (int r = 0; r < rows_.count; ++r) {
+      s_.active[r] = s_.jar[r] < 0;
+      if (!s_.active[r]) continue;
       // The lower triangle's entries (a, b) of the row's dofs, b an ancestor of a or a itself.
       const double* j = row(r);
-      const DofPath& path = *rows.dofs[r];
-      const double w = rows.weight[r], wjar = w * s.jar[r];
-      for (int p = 0; p < path.hinge_count; ++p) {
+      const DofPath& path = *rows_.dofs[r];
+      const double w = rows_.weight[r], wjar = w * s_.jar[r];
+      const int hinges = path.hinge_count, torso = path.torso;
+      for_count(hinges, [&](int p) {
         const int a = path.hinges[p];
-        double* h = &hessian[a * kDofs];
+        Lanes* h = &hessian[a * kDofs];
         const double wa = w * j[a];
-        gradient[a] += wjar * j[a];
-        for (int q = p; q < path.hinge_count; ++q) h[path.hinges[q]] += wa * j[path.hinges[q]];
-        for_torso(path.torso, [&](int b) { h[b] += wa * j[b]; });
-      }
-      for (int a = 0; a < path.torso; ++a) {
-        double* h = &hessian[a * kDofs];
+        gradient_[a] += wjar * j[a];
+        for_count(hinges - p, [&](int q) { h[path.hinges[p + q]][l] += wa * j[path.hinges[p + q]]; });
+        for_torso(torso, [&](int b) { h[b][l] += wa * j[b]; });
+      });
+      for_count(torso, [&](int a) {
+        Lanes* h = &hessian[a * kDofs];
         const double wa = w * j[a];
-        gradient[a] += wjar * j[a];
-        for (int b = 0; b <= a; ++b) h[b] += wa * j[b];
-      }
+        gradient_[a] += wjar * j[a];
+        for_count(a + 1, [&](int b) { h[b][l] += wa * j[b]; });
+      });
     }
-    tree_factor(tree, hessian);
-    tree_solve(tree, hessian, gradient, direction);
-    for (double& d : direction) d = -d;
-    if (!std::isfinite(direction[0] + direction[kDofs - 1])) return -1;
+    for (int k = 0; k < kDofs; ++k) gradient_lanes[k][l] = gradient_[k];
+  }
+  double* mass_qacc() { return mass_qacc_; }
 
-    // Exact line search: cost'(alpha) is piecewise linear and nondecreasing,
-    // kinked where a row's J a - aref crosses 0.
-    tree_multiply(tree, smooth.mass, direction, mass_direction);
+  // Along the direction d (M d given): the exact line search. False if it met a
+  // non-finite value; done() once the step stayed on its piece (the minimum).
+  bool search(const double* direction, const double* mass_direction) {
+    const int n = rows_.count;
+    // cost'(alpha) is piecewise linear and nondecreasing, kinked where a row's J a - aref crosses 0.
     double slope = 0, curvature = 0;
     for (int k = 0; k < kDofs; ++k) {
-      slope += direction[k] * gradient[k];
+      slope += direction[k] * gradient_[k];
       curvature += direction[k] * mass_direction[k];
     }
     int kinks = 0;
     for (int r = 0; r < n; ++r) {
       const double jd = row_dot(r, direction);
-      s.direction_rows[r] = jd;
-      if (s.active[r]) curvature += rows.weight[r] * jd * jd;
+      s_.direction_rows[r] = jd;
+      if (s_.active[r]) curvature += rows_.weight[r] * jd * jd;
       // A row changes state at alpha = -jar / jd > 0.
-      if (jd != 0 && (s.active[r] ? jd > 0 : jd < 0)) {
-        s.breaks[r] = -s.jar[r] / jd;
-        s.order[kinks++] = r;
+      if (jd != 0 && (s_.active[r] ? jd > 0 : jd < 0)) {
+        s_.breaks[r] = -s_.jar[r] / jd;
+        s_.order[kinks++] = r;
       }
     }
-    std::sort(s.order.begin(), s.order.begin() + kinks, [&](int a, int b) { return s.breaks[a] < s.breaks[b]; });
+    std::sort(s_.order.begin(), s_.order.begin() + kinks, [&](int a, int b) { return s_.breaks[a] < s_.breaks[b]; });
     double alpha = 0;
     bool crossed = false;
     for (int k = 0;; ++k) {
       // On this piece cost'(a) = slope + curvature a.
       const double root = curvature > 0 ? -slope / curvature : 0;
-      if (k == kinks || root <= s.breaks[s.order[k]]) {
+      if (k == kinks || root <= s_.breaks[s_.order[k]]) {
         alpha = root;
         break;
       }
       // Past the kink the row's term w jd (jar + jd a) joins or leaves cost'.
-      const int r = s.order[k];
-      const double jd = s.direction_rows[r], w = rows.weight[r], sign = s.active[r] ? -1 : 1;
-      slope += sign * w * jd * s.jar[r];
+      const int r = s_.order[k];
+      const double jd = s_.direction_rows[r], w = rows_.weight[r], sign = s_.active[r] ? -1 : 1;
+      slope += sign * w * jd * s_.jar[r];
       curvature += sign * w * jd * jd;
       crossed = true;
     }
-    if (!std::isfinite(alpha)) return -1;
+    if (!std::isfinite(alpha)) return false;
     for (int k = 0; k < kDofs; ++k) {
-      qacc[k] += alpha * direction[k];
-      mass_qacc[k] += alpha * mass_direction[k];
+      qacc_[k] += alpha * direction[k];
+      mass_qacc_[k] += alpha * mass_direction[k];
     }
-    for (int r = 0; r < n; ++r) s.jar[r] += alpha * s.direction_rows[r];
-    if (!crossed) return iteration;  // the Newton step stayed on its piece: the minimum
+    for (int r = 0; r < n; ++r) s_.jar[r] += alpha * s_.direction_rows[r];
+    done_ = !crossed;
+    return true;
   }
-  return kMaxNewtonIterations;
+  bool done() const { return done_; }
+
+ private:
+  const double* row(int i) const { return rows_.jacobian.data() + static_cast<std::size_t>(i) * kDofs; }
+  double row_dot(int i, const double* v) const { return path_dot(*rows_.dofs[i], row(i), v); }
+
+  const DynamicsLanes& lanes_;
+  int lane_;
+  const ConstraintRows& rows_;
+  double* qacc_;
+  SolverScratch& s_;
+  double gradient_[kDofs];
+  double mass_qacc_[kDofs];
+  bool done_ = false;
+};
+
+}  // namespace
+
+void solve_constraints(const AntTree& tree, const DynamicsLanes& lanes, int count, const ConstraintRows* rows,
+                       const double* const warm[], double* const qacc[], int* iterations, SolverScratch* scratch) {
+  std::optional<AntNewton> ants[kLanes];
+  Lanes vector[kDofs], product[kDofs];
+  // M a, lane by lane, from each ant's start.
+  for (int k = 0; k < kDofs; ++k) vector[k] = 0.0;
+  int solving = 0;
+  for (int l = 0; l < count; ++l) {
+    iterations[l] = 0;
+    if (rows[l].count == 0) {
+      smooth_acceleration(tree, lanes, l, qacc[l]);
+      continue;
+    }
+    ants[l].emplace(lanes, l, rows[l], warm[l], qacc[l], scratch[l]);
+    for (int k = 0; k < kDofs; ++k) vector[k][l] = qacc[l][k];
+    ++solving;
+  }
+  if (solving == 0) return;
+  tree_multiply(tree, lanes.mass, vector, product);
+  for (int l = 0; l < count; ++l)
+    if (ants[l])
+      for (int k = 0; k < kDofs; ++k) ants[l]->mass_qacc()[k] = product[k][l];
+
+  std::array<Lanes, kDofs * kDofs> hessian;
+  for (int iteration = 1; iteration <= kMaxNewtonIterations && solving > 0; ++iteration) {
+    hessian = lanes.mass;
+    for (int k = 0; k < kDofs; ++k) vector[k] = 0.0;
+    for (int l = 0; l < count; ++l)
+      if (ants[l]) ants[l]->gradient_and_hessian(hessian, vector);
+    tree_factor(tree, hessian);
+    tree_solve(tree, hessian, vector, product);
+    for (int k = 0; k < kDofs; ++k) vector[k] = -product[k];  // the Newton directions
+    tree_multiply(tree, lanes.mass, vector, product);
+    for (int l = 0; l < count; ++l) {
+      if (!ants[l]) continue;
+      double direction[kDofs], mass_direction[kDofs];
+      for (int k = 0; k < kDofs; ++k) {
+        direction[k] = vector[k][l];
+        mass_direction[k] = product[k][l];
+      }
+      iterations[l] = iteration;
+      if (!std::isfinite(direction[0] + direction[kDofs - 1]) || !ants[l]->search(direction, mass_direction)) {
+        iterations[l] = -1;
+      } else if (!ants[l]->done()) {
+        continue;
+      }
+      ants[l].reset();
+      --solving;
+    }
+  }
 }
 
 }  // namespace serene::antmaze::soa

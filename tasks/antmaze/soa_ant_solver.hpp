@@ -37,7 +37,7 @@ double impedance(const Softness& softness, double pos, double margin);
 void build_rows(const SoaAntModel& model, const AntSmooth& smooth, const AntTree& tree, const double* qpos,
                 const double* qvel, const std::vector<Contact>& contacts, ConstraintRows& rows);
 
-// Scratch of the solve, reused.
+// One ant's scratch of the solve, reused.
 struct SolverScratch {
   std::vector<double> jar, direction_rows;  // J a - aref, J d
   std::vector<double> breaks;
@@ -45,9 +45,13 @@ struct SolverScratch {
   std::vector<unsigned char> active;
 };
 
-// qacc from `warm` (the last solution, or anything): the minimiser above.
-// Returns the Newton iterations, or -1 if it met a non-finite value.
-int solve_constraints(const AntTree& tree, const AntSmooth& smooth, const ConstraintRows& rows, const double* warm,
-                      double* qacc, SolverScratch& scratch);
+// The minimiser above for ants[0 .. count) of a group, ant l's M and f in
+// lane l of `lanes`, its rows in rows[l], starting from warm[l] (the last
+// solution, or anything), into qacc[l]. The ants step their Newton
+// iterations together, the factor and the solves of the Hessians lane by
+// lane (each ant's numbers its own). iterations[l]: ant l's Newton
+// iterations, or -1 if it met a non-finite value.
+void solve_constraints(const AntTree& tree, const DynamicsLanes& lanes, int count, const ConstraintRows* rows,
+                       const double* const warm[], double* const qacc[], int* iterations, SolverScratch* scratch);
 
 }  // namespace serene::antmaze::soa
