@@ -25,11 +25,11 @@ double path_dot(const DofPath& path, const double* row, const double* v) {
 void add_row(ConstraintRows& rows, const double* jacobian, const DofPath& dofs, const double* qvel,
              const Softness& softness, double imp, double pos, double margin, double regularisation) {
   const double velocity = path_dot(dofs, jacobian, qvel);
-  rows.jacobian.insert(rows.jacobian.end(), jacobian, jacobian + kDofs);
-  rows.dofs.push_back(&dofs);
-  rows.aref.push_back(-softness.damping * velocity - softness.stiffness * imp * (pos - margin));
-  rows.weight.push_back(1 / regularisation);
-  ++rows.count;
+  ConstraintRow& row = rows.add();
+  std::copy_n(jacobian, kDofs, row.jacobian);
+  row.dofs = &dofs;
+  row.aref = -softness.damping * velocity - softness.stiffness * imp * (pos - margin);
+  row.weight = 1 / regularisation;
 }
 
 // (1 - d) / d times MuJoCo's approximate inverse inertia of the row.
@@ -129,7 +129,7 @@ class AntNewton {
     s.order.resize(n);
     s.active.resize(n);
     std::copy_n(warm, kDofs, qacc);
-    for (int i = 0; i < n; ++i) s.jar[i] = row_dot(i, qacc) - rows.aref[i];
+    for (int i = 0; i < n; ++i) s.jar[i] = row_dot(i, qacc) - rows[i].aref;
   }
 
   // The ant's gradient, and its rows' terms added to lane l of the Hessian (M there already).
@@ -140,9 +140,9 @@ class AntNewton {
       s_.active[r] = s_.jar[r] < 0;
       if (!s_.active[r]) continue;
       // The lower triangle's entries (a, b) of the row's dofs, b an ancestor of a or a itself.
-      const double* j = row(r);
-      const DofPath& path = *rows_.dofs[r];
-      const double w = rows_.weight[r], wjar = w * s_.jar[r];
+      const double* j = rows_[r].jacobian;
+      const DofPath& path = *rows_[r].dofs;
+      const double w = rows_[r].weight, wjar = w * s_.jar[r];
       const int hinges = path.hinge_count, torso = path.torso;
       for_count(hinges, [&](int p) {
         const int a = path.hinges[p];
@@ -177,7 +177,7 @@ class AntNewton {
     for (int r = 0; r < n; ++r) {
       const double jd = row_dot(r, direction);
       s_.direction_rows[r] = jd;
-      if (s_.active[r]) curvature += rows_.weight[r] * jd * jd;
+      if (s_.active[r]) curvature += rows_[r].weight * jd * jd;
       // A row changes state at alpha = -jar / jd > 0.
       if (jd != 0 && (s_.active[r] ? jd > 0 : jd < 0)) {
         s_.breaks[r] = -s_.jar[r] / jd;
@@ -196,7 +196,7 @@ class AntNewton {
       }
       // Past the kink the row's term w jd (jar + jd a) joins or leaves cost'.
       const int r = s_.order[k];
-      const double jd = s_.direction_rows[r], w = rows_.weight[r], sign = s_.active[r] ? -1 : 1;
+      const double jd = s_.direction_rows[r], w = rows_[r].weight, sign = s_.active[r] ? -1 : 1;
       slope += sign * w * jd * s_.jar[r];
       curvature += sign * w * jd * jd;
       crossed = true;
@@ -213,8 +213,7 @@ class AntNewton {
   bool done() const { return done_; }
 
  private:
-  const double* row(int i) const { return rows_.jacobian.data() + static_cast<std::size_t>(i) * kDofs; }
-  double row_dot(int i, const double* v) const { return path_dot(*rows_.dofs[i], row(i), v); }
+  double row_dot(int i, const double* v) const { return path_dot(*rows_[i].dofs, rows_[i].jacobian, v); }
 
   const DynamicsLanes& lanes_;
   int lane_;

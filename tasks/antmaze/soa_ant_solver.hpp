@@ -17,18 +17,25 @@
 
 namespace serene::antmaze::soa {
 
-struct ConstraintRows {
+struct ConstraintRow {
+  double jacobian[kDofs];  // zero outside the row's dofs
+  const DofPath* dofs;     // the dofs the row moves (AntTree's moving or alone)
+  double aref, weight;     // reference acceleration, D = 1 / R
+};
+
+// The rows of one evaluation, kept allocated from one to the next.
+class ConstraintRows {
+ public:
   int count = 0;
-  std::vector<double> jacobian;  // count x kDofs, zero outside the row's dofs
-  std::vector<const DofPath*> dofs;  // the dofs a row moves (AntTree's moving or alone)
-  std::vector<double> aref, weight;  // reference acceleration, D = 1 / R
-  void clear() {
-    count = 0;
-    jacobian.clear();
-    dofs.clear();
-    aref.clear();
-    weight.clear();
+  void clear() { count = 0; }
+  ConstraintRow& add() {
+    if (static_cast<std::size_t>(count) == storage_.size()) storage_.emplace_back();
+    return storage_[count++];
   }
+  const ConstraintRow& operator[](int i) const { return storage_[i]; }
+
+ private:
+  std::vector<ConstraintRow> storage_;
 };
 
 // MuJoCo's impedance d(pos - margin) of a row (getimpedance).
