@@ -22,8 +22,9 @@
 namespace serene::antmaze {
 namespace {
 
-// Short episodes: the ant's cost per control step does not depend on the
-// episode's length; evaluations/s is scaled to full 3000-step episodes.
+// Short episodes: the ant's cost per control step hardly depends on the
+// episode's length; evaluations/s is scaled to full 3000-step episodes. The
+// SoA backend's goal is timed on full episodes too (docs/tasks/antmaze.md, "Speed").
 constexpr int kBenchSteps = 300;
 constexpr std::uint64_t kSeed = 1;
 
@@ -45,7 +46,7 @@ GenomeMatrix random_genomes(std::size_t count) {
 }
 
 // The controls each genome's episode sends, recorded once.
-std::vector<std::vector<double>> recorded_controls(const GenomeMatrix& genomes, const ResetNoise& noise) {
+std::vector<std::vector<double>> recorded_controls(const GenomeMatrix& genomes, const ResetNoise& noise, int steps) {
   const Controller controller(kNetwork);
   std::vector<double> scratch(controller.scratch_size());
   AntSimulator ant(*shipped_model());
@@ -53,7 +54,7 @@ std::vector<std::vector<double>> recorded_controls(const GenomeMatrix& genomes, 
   double observation[kObservationSize], actions[kMotors];
   for (std::size_t i = 0; i < genomes.rows(); ++i) {
     ant.reset(&noise);
-    for (int step = 0; step < kBenchSteps; ++step) {
+    for (int step = 0; step < steps; ++step) {
       ant.observe(observation);
       controller.forward(genomes.row(i), observation, actions, scratch.data());
       ant.step(actions);
@@ -68,8 +69,12 @@ std::vector<std::vector<double>> recorded_controls(const GenomeMatrix& genomes, 
 // ctrl and 5 mj_step. Returns each episode's final torso x.
 class BareMjStepLoop {
  public:
-  BareMjStepLoop(const mjModel* model, const GenomeMatrix& genomes, int threads)
-      : model_(model), threads_(threads), noise_(draw_reset_noise(kSeed)), controls_(recorded_controls(genomes, noise_)) {
+  BareMjStepLoop(const mjModel* model, const GenomeMatrix& genomes, int threads, int steps)
+      : model_(model),
+        threads_(threads),
+        steps_(steps),
+        noise_(draw_reset_noise(kSeed)),
+        controls_(recorded_controls(genomes, noise_, steps)) {
     for (int t = 0; t < threads; ++t) data_.push_back(mj_makeData(model_));
   }
   ~BareMjStepLoop() {
@@ -86,7 +91,7 @@ class BareMjStepLoop {
         for (int v = 0; v < kVelocities; ++v) d->qvel[v] += noise_.qvel[v];
         mj_forward(model_, d);
         const double* ctrl = controls_[i].data();
-        for (int step = 0; step < kBenchSteps; ++step, ctrl += kMotors) {
+        for (int step = 0; step < steps_; ++step, ctrl += kMotors) {
           for (int a = 0; a < kMotors; ++a) d->ctrl[a] = ctrl[a];
           for (int k = 0; k < kFrameSkip; ++k) mj_step(model_, d);
         }
@@ -99,6 +104,7 @@ class BareMjStepLoop {
  private:
   const mjModel* model_;
   int threads_;
+  int steps_;
   ResetNoise noise_;
   std::vector<std::vector<double>> controls_;
   std::vector<mjData*> data_;
@@ -113,7 +119,8 @@ double cpu_seconds_of(const std::function<void()>& work) {
 }
 
 // Arguments: batch size, threads, the bare loop's model (0: the shipped one,
-// 1: the original's box walls), the evaluator's backend (0: MuJoCo, 1: SoA).
+// 1: the original's box walls), the evaluator's backend (0: MuJoCo, 1: SoA),
+// control steps an episode.
 // Each iteration runs the batch through the evaluator, then the same
 // episodes through the bare loop, so that both see the same machine load;
 // batched/bare is the evaluator's speed over the bare loop's (on MuJoCo, 1 =
@@ -121,13 +128,14 @@ double cpu_seconds_of(const std::function<void()>& work) {
 void BM_AntmazeEpisodesVsBareMjStep(benchmark::State& state) {
   const GenomeMatrix genomes = random_genomes(state.range(0));
   AntmazeSettings settings;
-  settings.episode_steps = kBenchSteps;
+  const int steps = static_cast<int>(state.range(4));
+  settings.episode_steps = steps;
   settings.threads = static_cast<int>(state.range(1));
   settings.seed = kSeed;
   settings.backend = state.range(3) == 1 ? Backend::soa : Backend::mujoco;
   AntmazeEvaluator evaluator(shipped_model(), settings);
   const mjModel* bare_model = (state.range(2) == 0 ? shipped_model() : box_walls_model())->compiled();
-  BareMjStepLoop bare(bare_model, genomes, settings.threads);
+  BareMjStepLoop bare(bare_model, genomes, settings.threads, steps);
   Evaluations out;
   std::vector<double> bare_x;
   double batched_seconds = 0, bare_seconds = 0;
@@ -139,7 +147,7 @@ void BM_AntmazeEpisodesVsBareMjStep(benchmark::State& state) {
   // same doubles (the SoA backend's episodes part from MuJoCo's by chaos).
   for (std::size_t i = 0; settings.backend == Backend::mujoco && i < genomes.rows(); ++i)
     if (out.final_state[2 * i] != bare_x[i]) state.SkipWithError("the bare loop did not replay the episodes");
-  const double control_steps = static_cast<double>(state.iterations() * genomes.rows() * kBenchSteps);
+  const double control_steps = static_cast<double>(state.iterations() * genomes.rows() * steps);
   // Rates per CPU second.
   state.counters["batched_steps/s"] = control_steps / batched_seconds;
   state.counters["bare_steps/s"] = control_steps / bare_seconds;
@@ -147,13 +155,14 @@ void BM_AntmazeEpisodesVsBareMjStep(benchmark::State& state) {
   state.counters["evaluations/s"] = control_steps / kEpisodeSteps / batched_seconds;  // of 3000 steps
 }
 BENCHMARK(BM_AntmazeEpisodesVsBareMjStep)
-    ->ArgNames({"batch", "threads", "bare_on_boxes", "soa"})
-    ->Args({4, 1, 0, 0})
-    ->Args({4, 2, 0, 0})
-    ->Args({4, 1, 1, 0})
-    ->Args({4, 2, 1, 0})
-    ->Args({8, 1, 1, 1})
-    ->Args({8, 2, 1, 1})
+    ->ArgNames({"batch", "threads", "bare_on_boxes", "soa", "steps"})
+    ->Args({4, 1, 0, 0, kBenchSteps})
+    ->Args({4, 2, 0, 0, kBenchSteps})
+    ->Args({4, 1, 1, 0, kBenchSteps})
+    ->Args({4, 2, 1, 0, kBenchSteps})
+    ->Args({8, 1, 1, 1, kBenchSteps})
+    ->Args({8, 2, 1, 1, kBenchSteps})
+    ->Args({8, 1, 1, 1, kEpisodeSteps})  // the SoA backend's goal: 8 genomes, full episodes, 1 thread
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
@@ -168,7 +177,7 @@ void BM_AntmazePhysicsAlone(benchmark::State& state) {
   const std::size_t ants = static_cast<std::size_t>(state.range(1));
   const GenomeMatrix genomes = random_genomes(ants);
   const ResetNoise noise = draw_reset_noise(kSeed);
-  const std::vector<std::vector<double>> controls = recorded_controls(genomes, noise);
+  const std::vector<std::vector<double>> controls = recorded_controls(genomes, noise, kBenchSteps);
   auto soa_model = std::make_shared<const soa::SoaAntModel>(*shipped_model()->compiled());
   soa::SoaAntBatch batch(soa_model, ants, &noise, kFrameSkip);
   std::vector<std::size_t> ids(ants);
