@@ -135,8 +135,8 @@ void AskTellRun::tell(Evaluations outcomes, const Poll& poll) {
   std::unique_lock<std::mutex> lock(rendezvous_->mutex);
   if (state_ == State::failed) std::rethrow_exception(error_);
   if (state_ != State::asking || !handed_out_)
-    throw std::invalid_argument(state_ == State::finished ? "tell(): the run is done, no batch is pending"
-                                                          : "tell(): no batch is pending (ask() first)");
+    throw std::runtime_error(state_ == State::finished ? "tell(): the run is done, no batch is pending"
+                                                       : "tell(): no batch is pending (ask() first)");
   if (outcomes.size() != asked_->rows())
     throw std::invalid_argument("tell(): " + std::to_string(outcomes.size()) + " evaluations for a batch of " +
                                 std::to_string(asked_->rows()) + " genomes");

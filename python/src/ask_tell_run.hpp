@@ -44,9 +44,10 @@ class AskTellRun {
   // it is told), or null once the run is done. Rethrows what the algorithm threw.
   const GenomeMatrix* ask(const Poll& poll);
   // The outcomes of the batch asked, row for row; waits until the algorithm
-  // asks for the next batch or ends. Throws std::invalid_argument, with the
-  // batch still pending, if none is, if it was not asked since the last tell
-  // (a second tell is not the next batch's), or if the row count differs.
+  // asks for the next batch or ends. Throws, with the batch still pending,
+  // std::runtime_error (Python's RuntimeError: the call is out of order) if
+  // none is or it was not asked since the last tell (a second tell is not the
+  // next batch's), std::invalid_argument (ValueError) if the row count differs.
   void tell(Evaluations outcomes, const Poll& poll);
 
   bool done() const;

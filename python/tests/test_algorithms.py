@@ -170,9 +170,9 @@ def test_bd_dimensions_outside_the_grid_or_a_tell_of_other_dimensions_are_refuse
         search.tell(serene.Evaluations(np.zeros((len(genomes), 3)), np.zeros(len(genomes)), np.full(len(genomes), -1)))
 
 
-def test_bad_tells_are_value_errors_and_leave_the_batch_pending():
+def test_bad_tells_are_refused_and_leave_the_batch_pending():
     search = algorithms.NoveltySearch(POINT, seed=1, budget=400)
-    with pytest.raises(ValueError, match="no batch is pending"):
+    with pytest.raises(RuntimeError, match=re.escape("tell(): no batch is pending (ask() first)")):
         search.tell(point_robot(np.zeros((3, 4))))
     genomes = search.ask()
     good = point_robot(genomes)
@@ -194,7 +194,7 @@ def test_bad_tells_are_value_errors_and_leave_the_batch_pending():
     reference = algorithms.NoveltySearch(POINT, seed=1, budget=400).run(point_robot)
     search.run(point_robot)
     assert np.array_equal(search.archives["novelty"].genomes, reference.archives["novelty"].genomes)
-    with pytest.raises(ValueError, match="the run is done"):
+    with pytest.raises(RuntimeError, match=re.escape("tell(): the run is done, no batch is pending")):
         search.tell(good)
 
 
@@ -202,7 +202,7 @@ def test_a_second_tell_without_an_ask_is_refused_not_taken_as_the_next_batch():
     search = algorithms.NoveltySearch(POINT, seed=1, budget=600)
     first = search.ask()
     search.tell(point_robot(first))
-    with pytest.raises(ValueError, match=re.escape("tell(): no batch is pending (ask() first)")):
+    with pytest.raises(RuntimeError, match=re.escape("tell(): no batch is pending (ask() first)")):
         search.tell(point_robot(first))
     search.run(point_robot)
     reference = algorithms.NoveltySearch(POINT, seed=1, budget=600).run(point_robot)
@@ -210,7 +210,8 @@ def test_a_second_tell_without_an_ask_is_refused_not_taken_as_the_next_batch():
 
 
 @pytest.mark.parametrize("reward, area, dtype", [
-    (5.0, 0, np.int64), (-1.0, 0, np.int64), (1e308, 1, np.int64), (0.5, -1, np.int64), (0.0, 2**64 - 1, np.uint64),
+    (5.0, 0, np.int64), (-1.0, 0, np.int64), (-0.25, -1, np.int64), (1e308, 1, np.int64), (0.5, -1, np.int64),
+    (np.nan, 0, np.int64), (np.inf, 1, np.int64), (0.0, 2, np.int64), (0.0, -2, np.int64), (0.0, 2**64 - 1, np.uint64),
 ])
 def test_a_tell_of_an_outcome_no_evaluation_gives_is_refused(reward, area, dtype):
     """Rewards are in [0, 1], and 0 outside every area (-1); an area is one of the problem's."""
@@ -219,8 +220,9 @@ def test_a_tell_of_an_outcome_no_evaluation_gives_is_refused(reward, area, dtype
     good = point_robot(genomes)
     rewards, areas = good.reward.copy(), np.maximum(good.area, 0 if dtype is np.uint64 else -1).astype(dtype)
     rewards[3], areas[3] = reward, area
-    with pytest.raises(ValueError, match="row 3"):
+    with pytest.raises(ValueError, match="row 3") as refused:
         search.tell(serene.Evaluations(good.bd, rewards, areas))
+    assert "\n" not in str(refused.value)
     assert np.array_equal(search.ask(), genomes), "the batch is still the one pending"
 
 
