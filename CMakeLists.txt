@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.18)
-project(serene LANGUAGES CXX VERSION 0.1.0)
+# The one definition of the version: the file VERSION, which pyproject.toml also reads.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" serene_version LIMIT_COUNT 1)
+project(serene LANGUAGES CXX VERSION ${serene_version})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

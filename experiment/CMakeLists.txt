@@ -21,7 +21,20 @@ add_library(serene_experiment STATIC
   settings_differences.cpp
   task_binary.cpp
   task_file_option.cpp
+  version.cpp
 )
+# The version is defined on version.cpp alone, and the commit in a file of its own
+# rewritten at every build when it changes: a new commit recompiles one file.
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS "SERENE_VERSION=\"${PROJECT_VERSION}\"")
+find_program(GIT_EXECUTABLE git)
+set(build_commit_file "${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp")
+add_custom_target(serene_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE} -DOUTPUT=${build_commit_file}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${build_commit_file}
+  COMMENT "Recording the git commit of the build")
+target_sources(serene_experiment PRIVATE ${build_commit_file})
+add_dependencies(serene_experiment serene_build_commit)
 target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 # One run over several MPI ranks (SERENE_WITH_MPI); without MPI the world is
 # always this process alone.

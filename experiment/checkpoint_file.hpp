@@ -7,7 +7,8 @@
 //   magic "SERENECK"              8 bytes
 //   format version                u32 (kCheckpointVersion)
 //   task, algorithm, settings     strings: u32 length + bytes; settings is
-//                                 config.json without "threads" and "ranks",
+//                                 config.json without "threads", "ranks",
+//                                 "version" and "commit" (result_settings),
 //                                 as JSON
 //   evaluations                   u64
 //   simulated seconds             f64 (time spent simulating them)

@@ -8,6 +8,7 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/bindings/named_option.hpp"
 #include "algorithms/bindings/whole_number.hpp"
+#include "experiment/version.hpp"
 
 namespace serene {
 
@@ -143,6 +144,7 @@ json config_json(const RunConfig& config, const TaskBinding& task, const Problem
                    {"bd_upper", problem.bd_upper},
                    {"reward_areas", problem.reward_areas}}},
                  {"task_settings", task.describe(config.own)}};
+  record_build(record);
   if (config.checkpoint_every > 0) record["checkpoint_every"] = config.checkpoint_every;
   // Only when not the default: an exact run's config.json is what it was before the flag.
   if (config.math != MathMode::exact) record["math"] = name_of(kMathModes, config.math);
@@ -153,6 +155,8 @@ json config_json(const RunConfig& config, const TaskBinding& task, const Problem
 json result_settings(json config) {
   config.erase("threads");
   config.erase("ranks");
+  config.erase("version");
+  config.erase("commit");
   return config;
 }
 

@@ -59,7 +59,9 @@ void check_run_config(const RunConfig& config);
 
 // config.json: the settings as resolved for the task's problem.
 nlohmann::json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem);
-// What a result depends on: config.json without the thread and rank counts.
+// What a result depends on: config.json without the thread and rank counts
+// and the build's version and commit (a checkpoint holds this record; a run
+// resumes, and is compared, whichever build wrote it).
 nlohmann::json result_settings(nlohmann::json config);
 // Refuses a config.json record (a checkpoint's settings) that is not shaped
 // like this build's: not an object, an unknown algorithm, a field missing or

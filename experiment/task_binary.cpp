@@ -19,6 +19,7 @@
 #include "experiment/replay.hpp"
 #include "experiment/run_files.hpp"
 #include "experiment/settings_differences.hpp"
+#include "experiment/version.hpp"
 
 namespace serene {
 
@@ -352,6 +353,7 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
   CLI::App app{program + ": run a search algorithm on the " + task.name +
                " task, or replay genomes (--eval)."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  app.set_version_flag("--version", version_line(program), "Print the version (and the build's git commit) and exit");
   add_run_options(app, config, task);
   try {
     app.name(command_line.front());
@@ -359,6 +361,9 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
     if (config.out.empty() && config.resume.empty()) throw CLI::RequiredError("--out");
   } catch (const CLI::CallForHelp&) {
     if (world.is_root()) std::cout << app.help();
+    return finish(0, "");
+  } catch (const CLI::CallForVersion& version) {
+    if (world.is_root()) std::cout << version.what() << '\n';
     return finish(0, "");
   } catch (const CLI::ParseError& error) {
     return finish(2, error.what());

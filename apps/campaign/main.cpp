@@ -23,6 +23,7 @@
 #include "experiment/error_line.hpp"
 #include "experiment/rank_world.hpp"
 #include "experiment/run_config.hpp"
+#include "experiment/version.hpp"
 
 namespace {
 
@@ -82,6 +83,7 @@ int main(int argc, char** argv) {
                "already complete. Flags after -- go to every run. Under mpirun or srun, each rank runs its share "
                "of the grid."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  app.set_version_flag("--version", version_line(kProgram), "Print the version (and the build's git commit) and exit");
   app.add_option("--out", out, "Campaign folder DIR")->required();
   app.add_option("--tasks", tasks_text, "Tasks, comma-separated")->capture_default_str();
   app.add_option("--algos", algorithms_text, "Algorithms, comma-separated")->capture_default_str();
@@ -120,6 +122,9 @@ int main(int argc, char** argv) {
       parse_arguments(app, {argv + 1, argv + own_argc});
     } catch (const CLI::CallForHelp&) {
       if (world.is_root()) std::cout << app.help();
+      return {{"exit", 0}};
+    } catch (const CLI::CallForVersion& version) {
+      if (world.is_root()) std::cout << version.what() << '\n';
       return {{"exit", 0}};
     } catch (const CLI::ParseError& error) {
       return refuse(error.what());

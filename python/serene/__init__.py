@@ -8,6 +8,8 @@
 - ``serene.results.load_run(folder)``: the tables of a run folder.
 - ``serene.plots``: archive heatmaps, coverage curves, budget splits (needs matplotlib).
 - ``serene.Problem``, ``serene.Evaluations``: what a task written in Python gives.
+- ``serene.__version__``: the version the binaries' ``--version`` print; ``serene.commit``:
+  the git commit the module was built from ("" outside a checkout).
 
 The full reference is docs/python.md.
 """
@@ -22,9 +24,15 @@ from serene import results
 _ON_FIRST_USE = ("tasks", "algorithms", "plots")
 
 
+# The version is the compiled core's, so that it is the binaries' (one definition: VERSION).
+_OF_THE_CORE = {"__version__": "version", "commit": "commit"}
+
+
 def __getattr__(name: str) -> Any:
     if name in _ON_FIRST_USE:
         return importlib.import_module("serene." + name)
+    if name in _OF_THE_CORE:
+        return getattr(importlib.import_module("serene._core"), _OF_THE_CORE[name])
     raise AttributeError("module 'serene' has no attribute %r" % name)
 
 

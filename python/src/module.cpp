@@ -12,6 +12,7 @@
 #include "apps/campaign/task_registry.hpp"
 #include "experiment/run_config.hpp"
 #include "experiment/run_files.hpp"
+#include "experiment/version.hpp"
 #include "python/src/array_seam.hpp"
 #include "python/src/ask_tell_run.hpp"
 #include "python/src/flag_settings.hpp"
@@ -230,6 +231,8 @@ PYBIND11_MODULE(_core, module) {
   module.attr("default_metrics_every") = RunConfig().metrics_every;
   module.attr("default_seed") = RunConfig().search.seed;
   module.attr("max_threads") = kMaxThreads;
+  module.attr("version") = project_version();
+  module.attr("commit") = build_commit();
 
   py::class_<PythonTask>(module, "Task")
       .def(py::init<const std::string&, int, int, std::uint64_t, const std::string&, const py::dict&>(),
