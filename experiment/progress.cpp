@@ -6,28 +6,55 @@
 
 namespace serene {
 
-ProgressLine::ProgressLine(std::string label, bool wanted)
+namespace {
+
+void write_to_stderr(const std::string& text) {
+  std::fputs(text.c_str(), stderr);
+  std::fflush(stderr);
+}
+
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+}  // namespace
+
+ProgressLine::ProgressLine(std::string label, bool wanted, double every_seconds)
+    : ProgressLine(std::move(label), wanted, every_seconds, isatty(STDERR_FILENO) != 0, write_to_stderr) {}
+
+ProgressLine::ProgressLine(std::string label, bool wanted, double every_seconds, bool terminal, Write write)
     : label_(std::move(label)),
-      enabled_(wanted && isatty(STDERR_FILENO) != 0),
+      terminal_(terminal),
+      enabled_(wanted && (terminal || every_seconds > 0)),
+      every_(terminal ? 0.2 : every_seconds),
+      write_(std::move(write)),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 
-void ProgressLine::update(long done, long total) {
+void ProgressLine::update(long done, long total, const std::function<MetricsRow()>& now) {
   if (!enabled_) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (done < total && now - last_draw_ < std::chrono::milliseconds(200)) return;
-  last_draw_ = now;
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const auto time = std::chrono::steady_clock::now();
+  if (done < total && time - last_draw_ < every_) return;
+  last_draw_ = time;
+  const double elapsed = std::chrono::duration<double>(time - start_).count();
   const double rate = elapsed > 0 ? done / elapsed : 0.0;
   const double eta = rate > 0 ? (total - done) / rate : 0.0;
-  std::fprintf(stderr, "\r%s: %ld/%ld evaluations (%.1f%%), %.0f evals/s, ETA %.0f s   ", label_.c_str(),
-               done, total, 100.0 * done / total, rate, eta);
-  std::fflush(stderr);
-  drawn_ = true;
+  const MetricsRow row = now();
+  std::string line = label_ + ": " + std::to_string(done) + "/" + std::to_string(total) + " evaluations (" +
+                     formatted("%.1f", 100.0 * done / total) + "%), " + formatted("%.0f", rate) + " evals/s, ETA " +
+                     formatted("%.0f", eta) + " s, coverage " + formatted("%.3f", row.coverage);
+  if (!row.max_reward.empty()) {
+    line += ", best reward per area";
+    for (double reward : row.max_reward) line += " " + formatted("%.3f", reward);
+  }
+  write_(terminal_ ? "\r" + line + "   " : line + "\n");
+  drawn_ = terminal_;
 }
 
 void ProgressLine::finish() {
-  if (drawn_) std::fputc('\n', stderr);
+  if (drawn_) write_("\n");
   drawn_ = false;
 }
 

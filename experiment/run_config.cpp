@@ -78,6 +78,9 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   add_named_option(app, "--math", config.math, kMathModes,
                    "exp, sin and cos: exact (the C library's, the reference results) or fast (the project's own, "
                    "a few ulps off: other results; docs/development.md)");
+  search.add_option("--progress-every", config.progress_every,
+                    "Off a terminal (a log), a progress line every S seconds (default: none; on a terminal the "
+                    "line is redrawn in place)");
   search.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
       ->transform(whole_number_in(1L))
       ->capture_default_str();
@@ -118,6 +121,8 @@ void check_run_config(const RunConfig& config) {
   if (config.budget <= 0)
     fail("--budget must be a positive number of evaluations (got " + std::to_string(config.budget) + ")");
   if (config.metrics_every <= 0) fail("--metrics-every must be positive");
+  if (!(config.progress_every >= 0) || !std::isfinite(config.progress_every))
+    fail("--progress-every must be a number of seconds >= 0");
   check_search_settings(config.search);
   for (const AlgorithmBinding& binding : algorithm_bindings()) binding.check(config.own);
 }

@@ -26,6 +26,7 @@ struct RunConfig {
   std::string out;
   bool overwrite = false;
   bool quiet = false;
+  double progress_every = 0.0;  // seconds between progress lines off a terminal; 0: none
   std::string eval;  // replay mode: the genomes to evaluate
   int episode_steps = 0;
   MathMode math = MathMode::exact;  // --math

@@ -198,11 +198,11 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   EvaluationBudget budget(checkpointing ? journaled : simulator, config.budget);
   MetricsLog metrics(simulator.problem(), config.metrics_every, algorithm.get());
   MetricsWriter metrics_writer((dir / "metrics.csv").string(), areas);
-  ProgressLine progress(program + " " + config.algorithm, !config.quiet);
+  ProgressLine progress(program + " " + config.algorithm, !config.quiet, config.progress_every);
   const auto start = std::chrono::steady_clock::now();
   double replay_seconds = -1.0;
   BatchCallback after_batch([&](long used, long total) {
-    progress.update(used, total);
+    progress.update(used, total, [&] { return metrics.row(); });
     if (journaled.replaying()) return;  // what the journal replays is on disk already
     if (replay_seconds < 0)
       replay_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
