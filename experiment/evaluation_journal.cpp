@@ -66,7 +66,8 @@ void check_journal_outcomes(const EvaluationJournal& journal, const ProblemInfo&
     const std::string evaluation = "evaluation " + std::to_string(i) + " has ";
     const int area = journal.area()[i];
     const double reward = journal.reward()[i];
-    if (!std::isfinite(journal.bd()[2 * i]) || !std::isfinite(journal.bd()[2 * i + 1]))
+    const auto bd = journal.bd().begin() + journal.bd_dims() * i;
+    if (!std::all_of(bd, bd + journal.bd_dims(), [](double x) { return std::isfinite(x); }))
       refuse(evaluation + "a non-finite BD");
     if (area < -1 || area >= problem.reward_areas)
       refuse(evaluation + "area " + std::to_string(area) + "; this task has " + std::to_string(problem.reward_areas) +

@@ -110,6 +110,33 @@ EvaluationJournal recorded_ns_run(long budget, std::vector<std::size_t>* archive
   return journal;
 }
 
+// A journal of d-dimensional BDs is checked on every coordinate (a 3-D BD's
+// third, a 1-D BD without reading past its end).
+TEST(CheckpointFile, JournalOutcomesAreCheckedOnEveryBdCoordinate) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const std::size_t dims : {1u, 3u}) {
+    SCOPED_TRACE(dims);
+    ProblemInfo problem;
+    problem.bd_lower.assign(dims, 0.0);
+    problem.bd_upper.assign(dims, 1.0);
+    std::vector<double> bd(2 * dims, 0.5);
+    EvaluationJournal good;
+    Evaluations outcomes = outcomes_of(bd, {0.0, 0.0}, {-1, -1});
+    outcomes.bd_dims = dims;
+    good.append(1, outcomes);
+    EXPECT_NO_THROW(check_journal_outcomes(good, problem, 10));
+    outcomes.bd.back() = nan;  // the last coordinate of the last evaluation
+    EvaluationJournal bad;
+    bad.append(1, outcomes);
+    try {
+      check_journal_outcomes(bad, problem, 10);
+      ADD_FAILURE() << "a NaN BD coordinate was accepted";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_STREQ(error.what(), "evaluation 1 has a non-finite BD");
+    }
+  }
+}
+
 TEST(JournalEvaluator, RecordsEveryBatchWhileSimulating) {
   ToyTask task;
   EvaluationJournal journal;
