@@ -18,6 +18,7 @@ add_library(serene_experiment STATIC
   run_config.cpp
   run_files.cpp
   run_metrics.cpp
+  run_results.cpp
   settings_differences.cpp
   task_binary.cpp
   task_file_option.cpp

@@ -127,33 +127,40 @@ void check_run_config(const RunConfig& config) {
   for (const AlgorithmBinding& binding : algorithm_bindings()) binding.check(config.own);
 }
 
+json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& search, const PluginSettings& own,
+                             const ProblemInfo& problem) {
+  json settings = {{"population", search.population},
+                   {"offspring_per_parent", search.offspring_per_parent},
+                   {"sigma", search.sigma},
+                   {"archive_additions", search.archive_additions},
+                   {"novelty_k", search.novelty_k}};
+  find_algorithm(algorithm).describe(own, problem, settings);
+  return settings;
+}
+
+json problem_json(const ProblemInfo& problem) {
+  return {{"genome_size", problem.genome_size},
+          {"bd_lower", problem.bd_lower},
+          {"bd_upper", problem.bd_upper},
+          {"reward_areas", problem.reward_areas}};
+}
+
 json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem) {
-  const AlgorithmSettings& search = config.search;
   json record = {{"task", task.name},
                  {"algorithm", config.algorithm},
                  {"budget", config.budget},
-                 {"seed", search.seed},
+                 {"seed", config.search.seed},
                  {"threads", config.threads},
                  {"ranks", config.ranks},
                  {"episode_steps", config.episode_steps},
                  {"metrics_every", config.metrics_every},
-                 {"algorithm_settings",
-                  {{"population", search.population},
-                   {"offspring_per_parent", search.offspring_per_parent},
-                   {"sigma", search.sigma},
-                   {"archive_additions", search.archive_additions},
-                   {"novelty_k", search.novelty_k}}},
-                 {"problem",
-                  {{"genome_size", problem.genome_size},
-                   {"bd_lower", problem.bd_lower},
-                   {"bd_upper", problem.bd_upper},
-                   {"reward_areas", problem.reward_areas}}},
+                 {"algorithm_settings", algorithm_settings_json(config.algorithm, config.search, config.own, problem)},
+                 {"problem", problem_json(problem)},
                  {"task_settings", task.describe(config.own)}};
   record_build(record);
   if (config.checkpoint_every > 0) record["checkpoint_every"] = config.checkpoint_every;
   // Only when not the default: an exact run's config.json is what it was before the flag.
   if (config.math != MathMode::exact) record["math"] = name_of(kMathModes, config.math);
-  find_algorithm(config.algorithm).describe(config.own, problem, record["algorithm_settings"]);
   return record;
 }
 

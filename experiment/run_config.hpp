@@ -60,6 +60,11 @@ void check_run_config(const RunConfig& config);
 
 // config.json: the settings as resolved for the task's problem.
 nlohmann::json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem);
+// Its parts a Python run records too: "algorithm_settings", the shared
+// settings and the algorithm's own, and "problem".
+nlohmann::json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& search,
+                                       const PluginSettings& own, const ProblemInfo& problem);
+nlohmann::json problem_json(const ProblemInfo& problem);
 // What a result depends on: config.json without the thread and rank counts
 // and the build's version and commit (a checkpoint holds this record; a run
 // resumes, and is compared, whichever build wrote it).

@@ -18,6 +18,7 @@
 #include "experiment/progress.hpp"
 #include "experiment/replay.hpp"
 #include "experiment/run_files.hpp"
+#include "experiment/run_results.hpp"
 #include "experiment/settings_differences.hpp"
 #include "experiment/version.hpp"
 
@@ -76,17 +77,6 @@ class BatchCallback : public BudgetObserver {
  private:
   std::function<void(long, long)> call_;
 };
-
-json row_json(const MetricsRow& row) {
-  return {{"evaluations", row.evaluations},
-          {"coverage", row.coverage},
-          {"coverage_exploration", row.coverage_exploration},
-          {"uniformity", row.uniformity},
-          {"max_reward_per_area", row.max_reward},
-          {"max_reward_archive_per_area", row.max_reward_archive},
-          {"evals_exploration", row.evals_exploration},
-          {"evals_per_area", row.evals_area}};
-}
 
 // A replay given a flag only a search reads would silently ignore it.
 void refuse_search_flags(const CLI::App& app) {
@@ -224,34 +214,11 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   progress.finish();
 
   metrics_writer.write(metrics);
-  json archives = json::object();
-  for (const NamedArchive& archive : algorithm->archives()) {
-    write_file_atomically((dir / (archive.name + ".csv")).string(), policies_csv(*archive.policies));
-    const std::vector<long> counts = cell_counts(metrics.metrics().grid(), *archive.policies);
-    archives[archive.name] = {{"size", archive.policies->size()},
-                              {"coverage", coverage(counts)},
-                              {"uniformity", uniformity(counts)}};
-  }
-  for (const NamedTable& table : algorithm->tables())
-    write_file_atomically((dir / (table.name + ".csv")).string(), table_csv(table));
+  json summary = results_summary(metrics, *algorithm, write_archives_and_tables(config.out, *algorithm, metrics));
   const MetricsRow final_row = metrics.rows().back();
-  json summary = row_json(final_row);
-  if (!metrics.phase_names().empty()) {
-    json phases = json::object();
-    for (std::size_t p = 0; p < metrics.phase_names().size(); ++p)
-      phases[metrics.phase_names()[p]] = final_row.evals_phase[p];
-    summary["evals_per_phase"] = phases;
-  }
-  const std::vector<NamedValue> details = algorithm->summary();
-  if (!details.empty()) {
-    json values = json::object();
-    for (const NamedValue& value : details) values[value.name] = value.value;
-    summary["algorithm_summary"] = values;
-  }
   summary["task"] = task.name;
   summary["algorithm"] = config.algorithm;
   summary["seed"] = config.search.seed;
-  summary["archives"] = archives;
   // Timing of this process; of a resumed run, the simulator time also counts
   // the journaled evaluations when they were first simulated, and the rate
   // counts only the evaluations simulated here.

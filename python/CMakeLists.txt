@@ -5,6 +5,7 @@ pybind11_add_module(serene_python_core
   src/ask_tell_run.cpp
   src/array_seam.cpp
   src/flag_settings.cpp
+  src/kept_run.cpp
   src/module.cpp
 )
 set_target_properties(serene_python_core PROPERTIES

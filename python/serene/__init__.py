@@ -5,6 +5,8 @@
 - ``serene.algorithms``: Serene, NoveltySearch, Nsga2, MapElites, CmaMe, RandomSearch
   with ``ask()`` / ``tell(evaluations)``; a run told what the task computes is the
   run its task binary makes with the same seed.
+- ``serene.run(task, algorithm, out=folder)``: a whole run, saved as a task binary's run
+  folder; ``algorithm.save(folder)`` and ``serene.load(folder)``: a run kept and continued.
 - ``serene.results.load_run(folder)``: the tables of a run folder.
 - ``serene.plots``: archive heatmaps, coverage curves, budget splits (needs matplotlib).
 - ``serene.Problem``, ``serene.Evaluations``: what a task written in Python gives.
@@ -28,12 +30,18 @@ _ON_FIRST_USE = ("tasks", "algorithms", "plots")
 _OF_THE_CORE = {"__version__": "version", "commit": "commit"}
 
 
+# Functions of serene.runs, imported on first use as tasks and algorithms are.
+_OF_RUNS = ("run", "load")
+
+
 def __getattr__(name: str) -> Any:
     if name in _ON_FIRST_USE:
         return importlib.import_module("serene." + name)
+    if name in _OF_RUNS:
+        return getattr(importlib.import_module("serene.runs"), name)
     if name in _OF_THE_CORE:
         return getattr(importlib.import_module("serene._core"), _OF_THE_CORE[name])
     raise AttributeError("module 'serene' has no attribute %r" % name)
 
 
-__all__ = ["Problem", "Evaluations", "tasks", "algorithms", "results", "plots"]
+__all__ = ["Problem", "Evaluations", "tasks", "algorithms", "results", "plots", "run", "load"]

@@ -34,6 +34,12 @@ class Problem:
             self.genome_size, list(self.bd_bounds), self.reward_areas)
 
 
+def recorded_problem(config: Mapping) -> Problem:
+    """The problem a config.json records: its "problem" (genome_size, bd_lower, bd_upper, reward_areas)."""
+    stored = config["problem"]
+    return Problem(stored["genome_size"], zip(stored["bd_lower"], stored["bd_upper"]), stored["reward_areas"])
+
+
 class Evaluations:
     """Outcomes of n genomes, row for row.
 

@@ -13,13 +13,17 @@ offspring_per_parent, sigma, archive_additions, novelty_k) and the algorithm's o
 A setting left out keeps the binary's default; an unknown one is a ValueError.
 """
 import json
+import numbers
+import os
 from typing import Any, Callable, Dict, Optional, Tuple, Union
 
 import numpy as np
 
 from serene import _core
 from serene._arguments import INT64_MAX, UINT64_MAX, whole_number
-from serene._seam import Evaluations, Problem
+from serene._progress import progress_line
+from serene._seam import Evaluations, Problem, recorded_problem
+from serene.tasks import Task
 from serene._tables import archive_key, parse_table
 
 
@@ -53,6 +57,7 @@ class Algorithm:
     def __init__(self, problem: Union[Problem, Any], *, seed: int = _core.default_seed,
                  budget: int = _core.default_budget, metrics_every: int = _core.default_metrics_every,
                  **settings: Any):
+        self._task = task_record(problem)
         problem = getattr(problem, "problem", problem)
         if not isinstance(problem, Problem):
             raise ValueError("problem must be a serene.Problem or a task (got %s)" % type(problem).__name__)
@@ -62,6 +67,7 @@ class Algorithm:
         self.problem = problem
         self._run = _core.Run(self.name, list(self.borrows), problem.genome_size, list(problem.bd_bounds), problem.reward_areas,
                               seed, budget, metrics_every, settings)
+        self._keywords = {key: json_value(value) for key, value in settings.items()}
 
     def ask(self) -> Optional[np.ndarray]:
         """The next genomes to evaluate, float64[n, genome_size]; the same batch
@@ -73,18 +79,59 @@ class Algorithm:
         count, shape, dtype, area or a non-finite value: the batch stays pending)."""
         self._run.tell(evaluations.bd, evaluations.reward, evaluations.area)
 
-    def run(self, task_or_callable: Evaluator, budget: Optional[int] = None) -> "Algorithm":
+    def run(self, task_or_callable: Evaluator, budget: Optional[int] = None, *,
+            progress: Union[bool, float] = False,
+            callback: Optional[Callable[[Dict[str, Any]], None]] = None) -> "Algorithm":
         """Asks, evaluates with the task (or any callable from genomes to
         Evaluations) and tells until the run is done or, with ``budget``, until
-        this call has spent that many evaluations (the last batch in full)."""
+        this call has spent that many evaluations (the last batch in full).
+
+        ``callback(metrics)`` is called after each batch with ``self.metrics``.
+        ``progress``: the task binaries' progress line on stderr, redrawn in place
+        on a terminal, else a line every 10 s (or every ``progress`` seconds)."""
         evaluate = getattr(task_or_callable, "evaluate", task_or_callable)
+        if self._task is None:
+            self._task = task_record(task_or_callable)
+        line = progress_line(type(self).__name__, progress)
         stop = None if budget is None else self.evaluations + budget
         while stop is None or self.evaluations < stop:
             genomes = self.ask()
             if genomes is None:
                 break
             self.tell(evaluate(genomes))
+            if callback is not None:
+                callback(self.metrics)
+            if line is not None:
+                line.update(self._run)
+        if line is not None:
+            line.finish()
         return self
+
+    def save(self, folder: str, *, overwrite: bool = False) -> None:
+        """Writes the run as of the last batch told into ``folder``, the files of a
+        task binary's run folder (docs/cli.md): config.json, metrics.csv, the
+        archives, the algorithm's tables, summary.json once done, and checkpoint.bin,
+        from which ``serene.load(folder)`` continues it. A folder that is not empty is
+        refused (FileExistsError) unless ``overwrite``, which replaces its run."""
+        folder = os.fspath(folder)
+        if not overwrite and os.path.isdir(folder) and os.listdir(folder):
+            raise FileExistsError("%s is not empty (pass overwrite=True to replace its run)" % folder)
+        self._run.save(folder, json.dumps(self._config()), overwrite)
+
+    def _config(self) -> Dict[str, Any]:
+        """config.json of the run: the core's record, the task, and the keywords it is rebuilt from."""
+        config = json.loads(self._run.record)
+        config.update(self._task or {"task": "python"})
+        config["keywords"] = self._keywords
+        return config
+
+    def __getstate__(self) -> Dict[str, Any]:
+        config = json.dumps(self._config())
+        return {"config": config, "checkpoint": self._run.checkpoint(config)}
+
+    def __setstate__(self, state: Dict[str, Any]) -> None:
+        rebuild(self, json.loads(state["config"]))
+        self._run.resume(state["checkpoint"], state["config"])
 
     @property
     def done(self) -> bool:
@@ -168,6 +215,33 @@ class CmaMe(Algorithm):
 class RandomSearch(Algorithm):
     """Random search (the shared settings only; pop_size: genomes per generation)."""
     name = "rnd"
+
+
+BY_NAME = {algorithm.name: algorithm for algorithm in (Serene, NoveltySearch, Nsga2, MapElites, CmaMe, RandomSearch)}
+
+
+def task_record(task: Any) -> Optional[Dict[str, Any]]:
+    """config.json's "task" and "task_settings" of one of the project's tasks; None for anything else."""
+    if isinstance(task, Task):
+        return {"task": task.name, "task_settings": task.settings}
+    return None
+
+
+def json_value(value: Any) -> Any:
+    """A keyword setting as config.json keeps it (NumPy numbers as Python's)."""
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+        return int(value)
+    if isinstance(value, numbers.Real) and not isinstance(value, bool):
+        return float(value)
+    return value
+
+
+def rebuild(algorithm: Algorithm, config: Dict[str, Any]) -> None:
+    """Makes ``algorithm`` (an instance not yet set up) the run config.json records, not yet started."""
+    Algorithm.__init__(algorithm, recorded_problem(config), seed=config["seed"], budget=config["budget"],
+                       metrics_every=config["metrics_every"], **config["keywords"])
+    algorithm._task = None if config["task"] == "python" else {
+        "task": config["task"], "task_settings": config.get("task_settings", {})}
 
 
 __all__ = ["Algorithm", "Archive", "Serene", "NoveltySearch", "Nsga2", "MapElites", "CmaMe", "RandomSearch"]

@@ -10,7 +10,7 @@ import os
 import re
 from typing import Any, Dict, List, Optional, Tuple
 
-from serene._seam import Problem
+from serene._seam import Problem, recorded_problem
 from serene._tables import archive_key, parse_table
 
 # An archive's gene columns, g0..g<P-1>: what genes=False leaves out (a 500 000-evaluation
@@ -47,8 +47,7 @@ class Run:
     @property
     def problem(self) -> Problem:
         """The run's problem, from config.json: its BD bounds bound archive_heatmap's grid."""
-        stored = self.config["problem"]
-        return Problem(stored["genome_size"], zip(stored["bd_lower"], stored["bd_upper"]), stored["reward_areas"])
+        return recorded_problem(self.config)
 
     @property
     def reward_areas(self) -> int:

@@ -21,7 +21,8 @@ AskTellRun::AskTellRun(std::unique_ptr<Algorithm> algorithm, const ProblemInfo& 
     : problem_(problem),
       algorithm_(std::move(algorithm)),
       hand_over_(*this),
-      budget_(hand_over_, budget),
+      journaled_(hand_over_, journal_),
+      budget_(journaled_, budget),
       metrics_(problem_, metrics_every, algorithm_.get()) {
   budget_.add_observer(metrics_);
 }
@@ -75,10 +76,16 @@ const MetricsLog& AskTellRun::metrics() const {
   return metrics_;
 }
 
+const EvaluationJournal& AskTellRun::journal() const {
+  require_between_batches();
+  return journal_;
+}
+
 void AskTellRun::run_algorithm() {
   State end = State::finished;
   try {
     algorithm_->run(budget_);
+    if (journaled_.replaying()) throw JournalMismatch("checkpoint does not match this run/build: the run ended early");
     metrics_.finish();
   } catch (const RunCancelled&) {
     return;  // nobody waits
@@ -116,14 +123,26 @@ void AskTellRun::wait_for_algorithm(std::unique_lock<std::mutex>& lock, const Po
   if (state_ == State::failed) std::rethrow_exception(error_);
 }
 
+void AskTellRun::start(std::unique_lock<std::mutex>&) {
+  if (state_ != State::not_started) return;
+  state_ = State::working;
+  rendezvous_->process = getpid();
+  rendezvous_->thread = std::thread([this] { run_algorithm(); });
+}
+
+void AskTellRun::resume(EvaluationJournal journal, const Poll& poll) {
+  require_threads_process();
+  std::unique_lock<std::mutex> lock(rendezvous_->mutex);
+  if (state_ != State::not_started) throw std::logic_error("resume(): the run has started already");
+  journal_ = std::move(journal);
+  start(lock);
+  wait_for_algorithm(lock, poll);
+}
+
 const GenomeMatrix* AskTellRun::ask(const Poll& poll) {
   require_threads_process();
   std::unique_lock<std::mutex> lock(rendezvous_->mutex);
-  if (state_ == State::not_started) {
-    state_ = State::working;
-    rendezvous_->process = getpid();
-    rendezvous_->thread = std::thread([this] { run_algorithm(); });
-  }
+  start(lock);
   wait_for_algorithm(lock, poll);
   if (state_ != State::asking) return nullptr;
   handed_out_ = true;

@@ -9,6 +9,10 @@
 // Destroying the run while the algorithm waits ends its thread: the pending
 // evaluation throws, Algorithm::run unwinds, the thread is joined.
 //
+// Every batch told is journaled (experiment/journal_evaluator.hpp), as a
+// checkpointed run of a task binary journals it: the journal is the run's
+// whole state, which a checkpoint saves and resume() replays.
+//
 // A child of fork() has a copy of the run but not its thread: every call
 // there throws std::runtime_error, and the child's destructor neither joins
 // that thread nor destroys what it waits on (a condition variable with a
@@ -23,6 +27,7 @@
 #include <thread>
 
 #include "algorithms/algorithm.hpp"
+#include "experiment/journal_evaluator.hpp"
 #include "experiment/metrics_log.hpp"
 
 namespace serene {
@@ -49,6 +54,14 @@ class AskTellRun {
   // none is or it was not asked since the last tell (a second tell is not the
   // next batch's), std::invalid_argument (ValueError) if the row count differs.
   void tell(Evaluations outcomes, const Poll& poll);
+
+  // Before the first ask(): replays `journal` (a saved run's) through the
+  // algorithm and waits until it asks for the batch after it, or ends. Throws
+  // std::logic_error once the run has started, and rethrows the algorithm's
+  // error: JournalMismatch when it asks for other genomes than the journal's.
+  void resume(EvaluationJournal journal, const Poll& poll);
+  // The batches told so far, read between batches only (as algorithm()).
+  const EvaluationJournal& journal() const;
 
   bool done() const;
   long evaluations() const { return budget_.used(); }
@@ -86,6 +99,8 @@ class AskTellRun {
   // Throws std::runtime_error in a child of fork() made once the thread started.
   void require_threads_process() const;
   bool in_forked_child() const;
+  // Starts the algorithm's thread if it has not started.
+  void start(std::unique_lock<std::mutex>& lock);
   // Waits, polling, while the algorithm works; then rethrows its error if it failed.
   void wait_for_algorithm(std::unique_lock<std::mutex>& lock, const Poll& poll);
   void require_between_batches() const;
@@ -93,6 +108,8 @@ class AskTellRun {
   ProblemInfo problem_;
   std::unique_ptr<Algorithm> algorithm_;
   HandOver hand_over_;
+  EvaluationJournal journal_;
+  JournalEvaluator journaled_;
   EvaluationBudget budget_;
   MetricsLog metrics_;
 

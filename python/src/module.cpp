@@ -10,12 +10,14 @@
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "apps/campaign/task_registry.hpp"
+#include "experiment/progress.hpp"
 #include "experiment/run_config.hpp"
 #include "experiment/run_files.hpp"
 #include "experiment/version.hpp"
 #include "python/src/array_seam.hpp"
 #include "python/src/ask_tell_run.hpp"
 #include "python/src/flag_settings.hpp"
+#include "python/src/kept_run.hpp"
 
 namespace serene {
 
@@ -147,7 +149,31 @@ class PythonRun {
     nlohmann::json described = {{"seed", seed}, {"budget", budget}};
     binding.describe(own, problem, described);
     settings_json_ = described.dump();
+    record_ = {{"algorithm", algorithm},
+               {"budget", budget},
+               {"seed", seed},
+               {"metrics_every", metrics_every},
+               {"algorithm_settings", algorithm_settings_json(algorithm, shared, own, problem)},
+               {"problem", problem_json(problem)}};
+    record_build(record_);
     run_ = std::make_unique<AskTellRun>(binding.make(shared, own, problem.genome_size), problem, budget, metrics_every);
+  }
+
+  // What this run knows of its config.json; the package adds the task and
+  // the keywords it rebuilds the run from (python/serene/algorithms.py).
+  std::string record() const { return record_.dump(); }
+
+  // Runs you keep (python/src/kept_run.hpp).
+  void save(const std::string& folder, const std::string& config, bool overwrite) const {
+    save_run_folder(*run_, folder, nlohmann::json::parse(config), overwrite);
+  }
+  py::bytes checkpoint(const std::string& config) const {
+    return py::bytes(encode_run_checkpoint(*run_, nlohmann::json::parse(config)));
+  }
+  void resume(const py::bytes& checkpoint, const std::string& config) {
+    const std::string bytes = checkpoint;
+    const py::gil_scoped_release release;
+    resume_saved_run(*run_, bytes, nlohmann::json::parse(config), record_, check_signals);
   }
 
   py::object ask() {
@@ -177,6 +203,8 @@ class PythonRun {
       archives[py::str(archive.name)] = policies_to_arrays(*archive.policies);
     return archives;
   }
+
+  MetricsRow metrics_row() const { return run_->metrics().row(); }
 
   // The metrics as of now, and the rows so far as metrics.csv has them.
   py::dict metrics() const {
@@ -216,6 +244,22 @@ class PythonRun {
  private:
   std::unique_ptr<AskTellRun> run_;
   std::string settings_json_;
+  nlohmann::json record_;
+};
+
+// The binaries' progress line, for Algorithm.run(progress=...): written
+// through `write` (sys.stderr, so that a notebook shows it too).
+class PythonProgressLine {
+ public:
+  PythonProgressLine(const std::string& label, double every_seconds, bool terminal, const py::function& write)
+      : line_(label, true, every_seconds, terminal, [write](const std::string& text) { write(text); }) {}
+  void update(const PythonRun& run) {
+    line_.update(run.evaluations(), run.budget(), [&] { return run.metrics_row(); });
+  }
+  void finish() { line_.finish(); }
+
+ private:
+  ProgressLine line_;
 };
 
 }  // namespace
@@ -255,9 +299,19 @@ PYBIND11_MODULE(_core, module) {
       .def_property_readonly("budget", &PythonRun::budget)
       .def_property_readonly("problem", &PythonRun::problem)
       .def_property_readonly("settings_json", &PythonRun::settings_json)
+      .def_property_readonly("record", &PythonRun::record)
+      .def("save", &PythonRun::save, py::arg("folder"), py::arg("config"), py::arg("overwrite"))
+      .def("checkpoint", &PythonRun::checkpoint, py::arg("config"))
+      .def("resume", &PythonRun::resume, py::arg("checkpoint"), py::arg("config"))
       .def("archives", &PythonRun::archives)
       .def("metrics", &PythonRun::metrics)
       .def("metrics_csv", &PythonRun::metrics_csv_text)
       .def("tables_csv", &PythonRun::tables_csv_text)
       .def("summary", &PythonRun::summary);
+
+  py::class_<PythonProgressLine>(module, "ProgressLine")
+      .def(py::init<const std::string&, double, bool, const py::function&>(), py::arg("label"),
+           py::arg("every_seconds"), py::arg("terminal"), py::arg("write"))
+      .def("update", &PythonProgressLine::update, py::arg("run"))
+      .def("finish", &PythonProgressLine::finish);
 }

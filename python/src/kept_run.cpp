@@ -1,0 +1,71 @@
+#include "python/src/kept_run.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "experiment/atomic_file.hpp"
+#include "experiment/checkpoint_file.hpp"
+#include "experiment/output_dir.hpp"
+#include "experiment/run_config.hpp"
+#include "experiment/run_files.hpp"
+#include "experiment/run_results.hpp"
+#include "experiment/settings_differences.hpp"
+
+namespace serene {
+
+namespace {
+
+using json = nlohmann::json;
+
+Checkpoint checkpoint_of(const AskTellRun& run, const json& config) {
+  return Checkpoint{config.at("task").get<std::string>(), config.at("algorithm").get<std::string>(),
+                    result_settings(config).dump(), 0.0, run.journal()};
+}
+
+}  // namespace
+
+void save_run_folder(const AskTellRun& run, const std::string& folder, const json& config, bool overwrite) {
+  const Algorithm& algorithm = run.algorithm();  // refused while the algorithm works
+  const MetricsLog& log = run.metrics();
+  const std::filesystem::path dir(folder);
+  prepare_output_dir(folder, overwrite);
+  const ExclusiveLock lock = lock_run_folder(folder);
+  if (std::filesystem::exists(dir / "config.json")) remove_earlier_run(folder);
+  write_file_atomically((dir / "config.json").string(), config.dump(2) + "\n");
+  write_file_atomically((dir / "metrics.csv").string(),
+                        metrics_csv(log.rows(), run.problem().reward_areas, log.phase_names()));
+  json archives = write_archives_and_tables(folder, algorithm, log);
+  if (run.done()) {
+    json summary = results_summary(log, algorithm, std::move(archives));
+    for (const char* field : {"task", "algorithm", "seed"}) summary[field] = config.at(field);
+    write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  }
+  write_checkpoint((dir / kCheckpointFileName).string(), checkpoint_of(run, config));
+}
+
+std::string encode_run_checkpoint(const AskTellRun& run, const json& config) {
+  return encode_checkpoint(checkpoint_of(run, config));
+}
+
+void resume_saved_run(AskTellRun& run, const std::string& checkpoint, const json& config, const json& rebuilt,
+                      const AskTellRun::Poll& poll) {
+  Checkpoint saved;
+  try {
+    saved = decode_checkpoint(checkpoint, run.problem().bd_dims());
+  } catch (const CheckpointError& error) {
+    throw std::invalid_argument(error.what());
+  }
+  const json stored = json::parse(saved.settings, nullptr, false);
+  if (stored.is_discarded()) throw std::invalid_argument("the checkpoint is corrupt (its settings are not JSON)");
+  std::string differences = settings_differences(stored, result_settings(config), "checkpoint", "config.json");
+  if (!differences.empty()) throw std::invalid_argument("config.json disagrees with the checkpoint: " + differences);
+  json expected = config;
+  expected.update(rebuilt);
+  differences = settings_differences(result_settings(config), result_settings(expected), "config.json", "now");
+  if (!differences.empty())
+    throw std::invalid_argument("this build resolves the run's settings otherwise: " + differences);
+  check_journal_outcomes(saved.journal, run.problem(), run.budget());
+  run.resume(std::move(saved.journal), poll);
+}
+
+}  // namespace serene

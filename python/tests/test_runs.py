@@ -1,0 +1,149 @@
+"""Runs you keep and watch: save and load, pickling, serene.run's run folder,
+progress lines and callbacks (docs/python.md, "Runs you keep")."""
+import json
+import os
+import pickle
+import re
+
+import numpy as np
+import pytest
+from conftest import flags_of, run_binary
+from test_algorithms import POINT, point_robot
+
+import serene
+from serene import algorithms
+
+# Runs that cross several batches, phases and emitters by half their budget.
+KEPT_RUNS = [
+    (algorithms.Serene, {"chunk_size": 300, "emitter_pop_size": 5}),
+    (algorithms.NoveltySearch, {"pop_size": 20}),
+    (algorithms.MapElites, {"me_initial": 100, "me_batch": 40}),
+    (algorithms.CmaMe, {"cmame_emitters": 2, "cmame_population": 12}),
+    (algorithms.Nsga2, {"pop_size": 20}),
+    (algorithms.RandomSearch, {"pop_size": 30}),
+]
+
+
+def files_of(folder):
+    return {name: (folder / name).read_bytes() for name in sorted(os.listdir(folder))}
+
+
+def same_run(actual, expected):
+    """Two runs' archives, metrics rows and tables, bit for bit."""
+    assert actual.evaluations == expected.evaluations and actual.done == expected.done
+    assert sorted(actual.archives) == sorted(expected.archives)
+    for name, archive in expected.archives.items():
+        for column in ("genomes", "bd", "reward", "area", "evaluation"):
+            assert np.array_equal(getattr(actual.archives[name], column), getattr(archive, column)), (name, column)
+    assert actual._run.metrics_csv() == expected._run.metrics_csv()
+    assert actual._run.tables_csv() == expected._run.tables_csv()
+
+
+@pytest.mark.parametrize("algorithm_class, settings", KEPT_RUNS)
+def test_saved_at_half_budget_loaded_and_finished_is_the_uninterrupted_run(tmp_path, algorithm_class, settings):
+    whole = algorithm_class(POINT, seed=3, budget=2400, metrics_every=100, **settings).run(point_robot)
+    cut = algorithm_class(POINT, seed=3, budget=2400, metrics_every=100, **settings)
+    cut.run(point_robot, budget=1200)
+    asked = cut.ask()  # a batch asked but not told is not part of the saved run: it is asked again
+    cut.save(tmp_path / "half")
+    assert {"config.json", "metrics.csv", "checkpoint.bin"} <= set(os.listdir(tmp_path / "half"))
+    assert "summary.json" not in os.listdir(tmp_path / "half")
+    loaded = serene.load(tmp_path / "half")
+    assert type(loaded) is algorithm_class and loaded.evaluations == cut.evaluations and not loaded.done
+    assert np.array_equal(loaded.ask(), asked)
+    same_run(loaded.run(point_robot), whole)
+    loaded.save(tmp_path / "end")
+    whole.save(tmp_path / "whole")
+    assert files_of(tmp_path / "end") == files_of(tmp_path / "whole")
+    same_run(serene.load(tmp_path / "end"), whole)
+
+
+def test_a_pickled_run_continues_identically():
+    whole = algorithms.Serene(POINT, seed=5, budget=3000, chunk_size=300).run(point_robot)
+    search = algorithms.Serene(POINT, seed=5, budget=3000, chunk_size=300)
+    for _ in range(7):
+        search.tell(point_robot(search.ask()))
+    copy = pickle.loads(pickle.dumps(search))
+    assert copy.evaluations == search.evaluations and copy.settings == search.settings
+    same_run(copy.run(point_robot), whole)
+    same_run(search.run(point_robot), whole)
+    assert pickle.loads(pickle.dumps(whole)).done
+    fresh = pickle.loads(pickle.dumps(algorithms.NoveltySearch(POINT, seed=2, budget=500)))
+    same_run(fresh.run(point_robot), algorithms.NoveltySearch(POINT, seed=2, budget=500).run(point_robot))
+
+
+def test_serene_run_writes_the_binarys_run_folder(tmp_path):
+    settings = {"chunk_size": 300, "emitter_pop_size": 5, "pop_size": 20}
+    run_binary("redarm", "--algo", "serene", "--budget", 1500, "--seed", 4, "--metrics-every", 100, "--threads", 1,
+               "--out", tmp_path / "cli", "--quiet", *flags_of(settings))
+    arm = serene.tasks.RedundantArm(threads=1)
+    search = serene.run(arm, algorithms.Serene(arm, seed=4, budget=1500, metrics_every=100, **settings),
+                        out=tmp_path / "python")
+    assert search.done
+    cli, python = files_of(tmp_path / "cli"), files_of(tmp_path / "python")
+    assert sorted(python) == sorted(list(cli) + ["checkpoint.bin"])
+    for name in cli:
+        if name.endswith(".csv"):
+            assert python[name] == cli[name], name
+    cli_config, python_config = json.loads(cli["config.json"]), json.loads(python["config.json"])
+    for field in ("task", "algorithm", "budget", "seed", "metrics_every", "algorithm_settings", "problem",
+                  "task_settings", "version"):
+        assert python_config[field] == cli_config[field], field
+    cli_summary, python_summary = json.loads(cli["summary.json"]), json.loads(python["summary.json"])
+    for timing in ("wall_seconds", "evaluation_seconds", "evaluations_per_second"):
+        del cli_summary[timing]
+    assert python_summary == cli_summary
+    kept = serene.results.load_run(str(tmp_path / "python"), frames=False)
+    assert kept.label == "redarm serene (seed 4)" and kept.summary["evaluations"] == 1500
+
+
+def test_save_refuses_a_folder_in_use_and_load_a_run_that_is_not_its_folders(tmp_path):
+    search = algorithms.NoveltySearch(POINT, seed=1, budget=600)
+    search.run(point_robot, budget=200)
+    (tmp_path / "taken").mkdir()
+    (tmp_path / "taken" / "notes.txt").write_text("mine")
+    with pytest.raises(FileExistsError, match="overwrite=True"):
+        search.save(tmp_path / "taken")
+    search.save(tmp_path / "run")
+    search.run(point_robot, budget=200)
+    search.save(tmp_path / "run", overwrite=True)
+    assert serene.load(tmp_path / "run").evaluations == search.evaluations
+
+    config = json.loads((tmp_path / "run" / "config.json").read_text())
+    config["seed"] = 7
+    (tmp_path / "run" / "config.json").write_text(json.dumps(config))
+    with pytest.raises(ValueError, match=re.escape("config.json disagrees with the checkpoint: seed (checkpoint: 1, config.json: 7)")):
+        serene.load(tmp_path / "run")
+    run_binary("redarm", "--algo", "ns", "--budget", 200, "--checkpoint-every", 100, "--out", tmp_path / "cli", "--quiet")
+    with pytest.raises(ValueError, match="not saved from Python"):
+        serene.load(tmp_path / "cli")
+    with pytest.raises(FileNotFoundError, match="taken holds no saved run \\(no config.json\\)"):
+        serene.load(tmp_path / "taken")
+
+
+def test_a_callback_sees_the_metrics_after_every_batch():
+    seen, sizes = [], []
+    search = algorithms.NoveltySearch(POINT, seed=1, budget=1000, pop_size=20)
+
+    def evaluate(genomes):
+        sizes.append(len(genomes))
+        return point_robot(genomes)
+
+    search.run(evaluate, callback=seen.append)
+    assert len(seen) == len(sizes) > 5
+    assert [metrics["evaluations"] for metrics in seen] == list(np.cumsum(sizes))
+    assert seen[-1]["evaluations"] == 1000 and seen[-1]["coverage"] == search.metrics["coverage"]
+
+
+def test_progress_writes_the_binarys_line_to_stderr(capsys):
+    algorithms.NoveltySearch(POINT, seed=1, budget=1000, pop_size=20).run(point_robot, progress=1e-6)
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) > 5
+    for line in lines:
+        assert re.match(r"NoveltySearch: \d+/1000 evaluations \(.*\), .* evals/s, ETA .* s, coverage 0\.\d+, "
+                        r"best reward per area \d\.\d+ \d\.\d+$", line), line
+    assert lines[-1].startswith("NoveltySearch: 1000/1000 evaluations (100.0%)")
+    algorithms.NoveltySearch(POINT, seed=1, budget=1000, pop_size=20).run(point_robot, progress=True)
+    assert capsys.readouterr().err.count("\n") <= 2, "off a terminal, a line every 10 s and the last"
+    with pytest.raises(ValueError, match="progress must be"):
+        algorithms.NoveltySearch(POINT, seed=1, budget=100).run(point_robot, progress=-1)
