@@ -147,3 +147,17 @@ def test_progress_writes_the_binarys_line_to_stderr(capsys):
     assert capsys.readouterr().err.count("\n") <= 2, "off a terminal, a line every 10 s and the last"
     with pytest.raises(ValueError, match="progress must be"):
         algorithms.NoveltySearch(POINT, seed=1, budget=100).run(point_robot, progress=-1)
+
+
+def test_a_run_of_a_three_dimensional_bd_is_saved_and_loaded(tmp_path):
+    problem = serene.Problem(genome_size=4, bd_bounds=[(-1.0, 1.0)] * 3, reward_areas=1)
+
+    def cube(genomes):
+        bd = np.clip(genomes[:, :3], -1.0, 1.0)
+        inside = np.linalg.norm(bd - 0.5, axis=1) < 0.3
+        return serene.Evaluations(bd, np.where(inside, 0.5, 0.0), np.where(inside, 0, -1))
+
+    whole = algorithms.MapElites(problem, seed=2, budget=1000, me_initial=100).run(cube)
+    cut = algorithms.MapElites(problem, seed=2, budget=1000, me_initial=100).run(cube, budget=500)
+    cut.save(tmp_path / "run")
+    same_run(serene.load(tmp_path / "run").run(cube), whole)
