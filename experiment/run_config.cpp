@@ -8,6 +8,7 @@
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/bindings/named_option.hpp"
 #include "algorithms/bindings/whole_number.hpp"
+#include "experiment/version.hpp"
 
 namespace serene {
 
@@ -77,6 +78,9 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   add_named_option(app, "--math", config.math, kMathModes,
                    "exp, sin and cos: exact (the C library's, the reference results) or fast (the project's own, "
                    "a few ulps off: other results; docs/development.md)");
+  search.add_option("--progress-every", config.progress_every,
+                    "Off a terminal (a log), a progress line every S seconds (default: none; on a terminal the "
+                    "line is redrawn in place)");
   search.add_option("--metrics-every", config.metrics_every, "A metrics.csv row every this many evaluations")
       ->transform(whole_number_in(1L))
       ->capture_default_str();
@@ -117,42 +121,54 @@ void check_run_config(const RunConfig& config) {
   if (config.budget <= 0)
     fail("--budget must be a positive number of evaluations (got " + std::to_string(config.budget) + ")");
   if (config.metrics_every <= 0) fail("--metrics-every must be positive");
+  if (!(config.progress_every >= 0) || !std::isfinite(config.progress_every))
+    fail("--progress-every must be a number of seconds >= 0");
   check_search_settings(config.search);
   for (const AlgorithmBinding& binding : algorithm_bindings()) binding.check(config.own);
 }
 
+json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& search, const PluginSettings& own,
+                             const ProblemInfo& problem) {
+  json settings = {{"population", search.population},
+                   {"offspring_per_parent", search.offspring_per_parent},
+                   {"sigma", search.sigma},
+                   {"archive_additions", search.archive_additions},
+                   {"novelty_k", search.novelty_k}};
+  find_algorithm(algorithm).describe(own, problem, settings);
+  return settings;
+}
+
+json problem_json(const ProblemInfo& problem) {
+  return {{"genome_size", problem.genome_size},
+          {"bd_lower", problem.bd_lower},
+          {"bd_upper", problem.bd_upper},
+          {"reward_areas", problem.reward_areas}};
+}
+
 json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem) {
-  const AlgorithmSettings& search = config.search;
   json record = {{"task", task.name},
                  {"algorithm", config.algorithm},
                  {"budget", config.budget},
-                 {"seed", search.seed},
+                 {"seed", config.search.seed},
                  {"threads", config.threads},
                  {"ranks", config.ranks},
                  {"episode_steps", config.episode_steps},
                  {"metrics_every", config.metrics_every},
-                 {"algorithm_settings",
-                  {{"population", search.population},
-                   {"offspring_per_parent", search.offspring_per_parent},
-                   {"sigma", search.sigma},
-                   {"archive_additions", search.archive_additions},
-                   {"novelty_k", search.novelty_k}}},
-                 {"problem",
-                  {{"genome_size", problem.genome_size},
-                   {"bd_lower", problem.bd_lower},
-                   {"bd_upper", problem.bd_upper},
-                   {"reward_areas", problem.reward_areas}}},
+                 {"algorithm_settings", algorithm_settings_json(config.algorithm, config.search, config.own, problem)},
+                 {"problem", problem_json(problem)},
                  {"task_settings", task.describe(config.own)}};
+  record_build(record);
   if (config.checkpoint_every > 0) record["checkpoint_every"] = config.checkpoint_every;
   // Only when not the default: an exact run's config.json is what it was before the flag.
   if (config.math != MathMode::exact) record["math"] = name_of(kMathModes, config.math);
-  find_algorithm(config.algorithm).describe(config.own, problem, record["algorithm_settings"]);
   return record;
 }
 
 json result_settings(json config) {
   config.erase("threads");
   config.erase("ranks");
+  config.erase("version");
+  config.erase("commit");
   return config;
 }
 

@@ -26,6 +26,7 @@ struct RunConfig {
   std::string out;
   bool overwrite = false;
   bool quiet = false;
+  double progress_every = 0.0;  // seconds between progress lines off a terminal; 0: none
   std::string eval;  // replay mode: the genomes to evaluate
   int episode_steps = 0;
   MathMode math = MathMode::exact;  // --math
@@ -59,7 +60,14 @@ void check_run_config(const RunConfig& config);
 
 // config.json: the settings as resolved for the task's problem.
 nlohmann::json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem);
-// What a result depends on: config.json without the thread and rank counts.
+// Its parts a Python run records too: "algorithm_settings", the shared
+// settings and the algorithm's own, and "problem".
+nlohmann::json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& search,
+                                       const PluginSettings& own, const ProblemInfo& problem);
+nlohmann::json problem_json(const ProblemInfo& problem);
+// What a result depends on: config.json without the thread and rank counts
+// and the build's version and commit (a checkpoint holds this record; a run
+// resumes, and is compared, whichever build wrote it).
 nlohmann::json result_settings(nlohmann::json config);
 // Refuses a config.json record (a checkpoint's settings) that is not shaped
 // like this build's: not an object, an unknown algorithm, a field missing or

@@ -18,7 +18,9 @@
 #include "experiment/progress.hpp"
 #include "experiment/replay.hpp"
 #include "experiment/run_files.hpp"
+#include "experiment/run_results.hpp"
 #include "experiment/settings_differences.hpp"
+#include "experiment/version.hpp"
 
 namespace serene {
 
@@ -75,17 +77,6 @@ class BatchCallback : public BudgetObserver {
  private:
   std::function<void(long, long)> call_;
 };
-
-json row_json(const MetricsRow& row) {
-  return {{"evaluations", row.evaluations},
-          {"coverage", row.coverage},
-          {"coverage_exploration", row.coverage_exploration},
-          {"uniformity", row.uniformity},
-          {"max_reward_per_area", row.max_reward},
-          {"max_reward_archive_per_area", row.max_reward_archive},
-          {"evals_exploration", row.evals_exploration},
-          {"evals_per_area", row.evals_area}};
-}
 
 // A replay given a flag only a search reads would silently ignore it.
 void refuse_search_flags(const CLI::App& app) {
@@ -197,11 +188,11 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   EvaluationBudget budget(checkpointing ? journaled : simulator, config.budget);
   MetricsLog metrics(simulator.problem(), config.metrics_every, algorithm.get());
   MetricsWriter metrics_writer((dir / "metrics.csv").string(), areas);
-  ProgressLine progress(program + " " + config.algorithm, !config.quiet);
+  ProgressLine progress(program + " " + config.algorithm, !config.quiet, config.progress_every);
   const auto start = std::chrono::steady_clock::now();
   double replay_seconds = -1.0;
   BatchCallback after_batch([&](long used, long total) {
-    progress.update(used, total);
+    progress.update(used, total, [&] { return metrics.row(); });
     if (journaled.replaying()) return;  // what the journal replays is on disk already
     if (replay_seconds < 0)
       replay_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -223,34 +214,11 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   progress.finish();
 
   metrics_writer.write(metrics);
-  json archives = json::object();
-  for (const NamedArchive& archive : algorithm->archives()) {
-    write_file_atomically((dir / (archive.name + ".csv")).string(), policies_csv(*archive.policies));
-    const std::vector<long> counts = cell_counts(metrics.metrics().grid(), *archive.policies);
-    archives[archive.name] = {{"size", archive.policies->size()},
-                              {"coverage", coverage(counts)},
-                              {"uniformity", uniformity(counts)}};
-  }
-  for (const NamedTable& table : algorithm->tables())
-    write_file_atomically((dir / (table.name + ".csv")).string(), table_csv(table));
+  json summary = results_summary(metrics, *algorithm, write_archives_and_tables(config.out, *algorithm, metrics));
   const MetricsRow final_row = metrics.rows().back();
-  json summary = row_json(final_row);
-  if (!metrics.phase_names().empty()) {
-    json phases = json::object();
-    for (std::size_t p = 0; p < metrics.phase_names().size(); ++p)
-      phases[metrics.phase_names()[p]] = final_row.evals_phase[p];
-    summary["evals_per_phase"] = phases;
-  }
-  const std::vector<NamedValue> details = algorithm->summary();
-  if (!details.empty()) {
-    json values = json::object();
-    for (const NamedValue& value : details) values[value.name] = value.value;
-    summary["algorithm_summary"] = values;
-  }
   summary["task"] = task.name;
   summary["algorithm"] = config.algorithm;
   summary["seed"] = config.search.seed;
-  summary["archives"] = archives;
   // Timing of this process; of a resumed run, the simulator time also counts
   // the journaled evaluations when they were first simulated, and the rate
   // counts only the evaluations simulated here.
@@ -352,6 +320,7 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
   CLI::App app{program + ": run a search algorithm on the " + task.name +
                " task, or replay genomes (--eval)."};
   app.set_help_flag("-h,--help", "Print this help and exit");
+  app.set_version_flag("--version", version_line(program), "Print the version (and the build's git commit) and exit");
   add_run_options(app, config, task);
   try {
     app.name(command_line.front());
@@ -359,6 +328,9 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
     if (config.out.empty() && config.resume.empty()) throw CLI::RequiredError("--out");
   } catch (const CLI::CallForHelp&) {
     if (world.is_root()) std::cout << app.help();
+    return finish(0, "");
+  } catch (const CLI::CallForVersion& version) {
+    if (world.is_root()) std::cout << version.what() << '\n';
     return finish(0, "");
   } catch (const CLI::ParseError& error) {
     return finish(2, error.what());
