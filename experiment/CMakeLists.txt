@@ -21,6 +21,7 @@ add_library(serene_experiment STATIC
   settings_differences.cpp
   task_binary.cpp
   task_file_option.cpp
+  task_settings.cpp
 )
 target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 # One run over several MPI ranks (SERENE_WITH_MPI); without MPI the world is

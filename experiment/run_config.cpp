@@ -1,12 +1,12 @@
 #include "experiment/run_config.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/bindings/named_option.hpp"
+#include "algorithms/bindings/settings_schema.hpp"
 #include "algorithms/bindings/whole_number.hpp"
 
 namespace serene {
@@ -28,21 +28,7 @@ const char* const kSearchFlags = "Search (not with --eval)";
 }  // namespace
 
 void add_search_options(CLI::App& app, AlgorithmSettings& search) {
-  app.add_option("--pop-size", search.population, "Population size M (RND: genomes per generation)")
-      ->transform(whole_number_in(1))
-      ->capture_default_str();
-  app.add_option("--offspring-per-parent", search.offspring_per_parent, "Offspring per parent m")
-      ->transform(whole_number_in(1))
-      ->capture_default_str();
-  app.add_option("--sigma", search.sigma, "Gaussian mutation sigma (the released code: 0.05, the paper's appendix: 0.5)")
-      ->capture_default_str();
-  app.add_option("--archive-additions", search.archive_additions,
-                 "Policies added to the novelty archive per generation N_Q")
-      ->transform(whole_number_in(0))
-      ->capture_default_str();
-  app.add_option("--novelty-k", search.novelty_k, "Nearest neighbours k of the novelty")
-      ->transform(whole_number_in(1))
-      ->capture_default_str();
+  add_setting_options(app, shared_settings_schema(), search);
 }
 
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) {
@@ -87,8 +73,8 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
                  "Continue the run in this folder from its checkpoint, with its own settings "
                  "(--threads may change; other flags given must agree)");
   add_search_options(search, config.search);
-  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.add_options(search, config.own);
-  if (task.add_options) task.add_options(app, config.own);
+  for (const AlgorithmBinding& binding : algorithm_bindings()) add_setting_options(search, binding.settings, config.own);
+  add_setting_options(app, task.settings, config.own);
 }
 
 std::vector<std::string> given_search_flags(const CLI::App& app) {
@@ -98,14 +84,7 @@ std::vector<std::string> given_search_flags(const CLI::App& app) {
   return given;
 }
 
-void check_search_settings(const AlgorithmSettings& search) {
-  const auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
-  if (search.population < 1) fail("--pop-size must be at least 1");
-  if (search.offspring_per_parent < 1) fail("--offspring-per-parent must be at least 1");
-  if (!(search.sigma > 0) || !std::isfinite(search.sigma)) fail("--sigma must be a positive number");
-  if (search.archive_additions < 0) fail("--archive-additions must not be negative");
-  if (search.novelty_k < 1) fail("--novelty-k must be at least 1");
-}
+void check_search_settings(const AlgorithmSettings& search) { check_settings(shared_settings_schema(), search); }
 
 void check_run_config(const RunConfig& config) {
   const auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
@@ -118,7 +97,7 @@ void check_run_config(const RunConfig& config) {
     fail("--budget must be a positive number of evaluations (got " + std::to_string(config.budget) + ")");
   if (config.metrics_every <= 0) fail("--metrics-every must be positive");
   check_search_settings(config.search);
-  for (const AlgorithmBinding& binding : algorithm_bindings()) binding.check(config.own);
+  for (const AlgorithmBinding& binding : algorithm_bindings()) check_algorithm_settings(binding, config.own);
 }
 
 json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem) {
@@ -131,22 +110,18 @@ json config_json(const RunConfig& config, const TaskBinding& task, const Problem
                  {"ranks", config.ranks},
                  {"episode_steps", config.episode_steps},
                  {"metrics_every", config.metrics_every},
-                 {"algorithm_settings",
-                  {{"population", search.population},
-                   {"offspring_per_parent", search.offspring_per_parent},
-                   {"sigma", search.sigma},
-                   {"archive_additions", search.archive_additions},
-                   {"novelty_k", search.novelty_k}}},
+                 {"algorithm_settings", json::object()},
                  {"problem",
                   {{"genome_size", problem.genome_size},
                    {"bd_lower", problem.bd_lower},
                    {"bd_upper", problem.bd_upper},
                    {"reward_areas", problem.reward_areas}}},
-                 {"task_settings", task.describe(config.own)}};
+                 {"task_settings", describe_task_settings(task, config.own)}};
   if (config.checkpoint_every > 0) record["checkpoint_every"] = config.checkpoint_every;
   // Only when not the default: an exact run's config.json is what it was before the flag.
   if (config.math != MathMode::exact) record["math"] = name_of(kMathModes, config.math);
-  find_algorithm(config.algorithm).describe(config.own, problem, record["algorithm_settings"]);
+  write_settings(shared_settings_schema(), config.search, record["algorithm_settings"]);
+  describe_algorithm_settings(find_algorithm(config.algorithm), config.own, problem, record["algorithm_settings"]);
   return record;
 }
 
@@ -213,14 +188,9 @@ void read_result_settings(const json& record, const TaskBinding& task, RunConfig
   config.checkpoint_every = record.value("checkpoint_every", 0L);
   config.math = value_named(kMathModes, record.value("math", name_of(kMathModes, MathMode::exact)), "math");
   const json& algorithm_settings = record.at("algorithm_settings");
-  AlgorithmSettings& search = config.search;
-  algorithm_settings.at("population").get_to(search.population);
-  algorithm_settings.at("offspring_per_parent").get_to(search.offspring_per_parent);
-  algorithm_settings.at("sigma").get_to(search.sigma);
-  algorithm_settings.at("archive_additions").get_to(search.archive_additions);
-  algorithm_settings.at("novelty_k").get_to(search.novelty_k);
-  find_algorithm(config.algorithm).read(algorithm_settings, config.own);
-  task.read(record.at("task_settings"), config.own);
+  read_settings(shared_settings_schema(), algorithm_settings, config.search);
+  read_algorithm_settings(find_algorithm(config.algorithm), algorithm_settings, config.own);
+  read_task_settings(task, record.at("task_settings"), config.own);
 }
 
 }  // namespace serene

@@ -391,11 +391,4 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
   }
 }
 
-nlohmann::json reward_areas_json(const std::vector<RewardArea>& areas, double centre, double scale) {
-  nlohmann::json json = nlohmann::json::array();
-  for (const RewardArea& area : areas)
-    json.push_back({(area.x - centre) / scale, (area.y - centre) / scale, area.radius / scale});
-  return json;
-}
-
 }  // namespace serene

@@ -1,6 +1,7 @@
 #pragma once
 // A task as the experiment harness sees it: its name and episode length, its
-// own flags, its part of config.json, and how to build its evaluator. Its
+// own settings (whose entries make its flags and its part of config.json),
+// and how to build its evaluator. Its
 // settings live in the run's PluginSettings, so a binding holds no state and
 // runs side by side (serene_campaign) never share any.
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/bindings/settings_schema.hpp"
 #include "engine/evaluation.hpp"
 #include "engine/math_mode.hpp"
 #include "engine/plugin_settings.hpp"
@@ -36,15 +38,21 @@ struct TaskBinding {
   // Whether its evaluator draws from --seed (TaskRuntime::seed), so that a
   // replay (--eval) takes --seed too.
   bool evaluator_uses_seed = false;
-  // Registers the task's own flags, bound to its settings in `own`.
-  std::function<void(CLI::App& app, PluginSettings& own)> add_options;
-  // The task's settings and constants, for config.json's "task_settings";
-  // `read` takes the settings back from there.
-  std::function<nlohmann::json(const PluginSettings& own)> describe;
-  std::function<void(const nlohmann::json& task_settings, PluginSettings& own)> read;
+  // Its own settings: their flags, checks and config.json record (settings_schema.hpp).
+  SettingsSchema<PluginSettings> settings;
+  // What config.json's "task_settings" records beside the settings: the task's
+  // constants and what follows from its settings (reward areas, walls, a map's
+  // hash), for plots and for the resume comparison.
+  std::function<void(const PluginSettings& own, nlohmann::json& task_settings)> resolve =
+      [](const PluginSettings&, nlohmann::json&) {};
   // Builds the evaluator; may throw std::invalid_argument on bad task flags.
   std::function<std::unique_ptr<BatchEvaluator>(const TaskRuntime& runtime, const PluginSettings& own)> make_evaluator;
 };
+
+// config.json's "task_settings": the settings, then what `resolve` adds.
+nlohmann::json describe_task_settings(const TaskBinding& task, const PluginSettings& own);
+// Sets the task's settings in `own` (in place: flags stay bound) to those of a "task_settings" record.
+void read_task_settings(const TaskBinding& task, const nlohmann::json& task_settings, PluginSettings& own);
 
 // A task's reward areas for config.json (plots draw them over the BD): each
 // [x, y, radius] in BD units, (world - centre) / scale for the centre and

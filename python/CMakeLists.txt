@@ -4,7 +4,8 @@
 pybind11_add_module(serene_python_core
   src/ask_tell_run.cpp
   src/array_seam.cpp
-  src/flag_settings.cpp
+  src/keyword_settings.cpp
+  src/settings_reference.cpp
   src/module.cpp
 )
 set_target_properties(serene_python_core PROPERTIES

@@ -1,9 +1,10 @@
 #pragma once
 // An algorithm as the experiment harness sees it, the counterpart of a
-// task's TaskBinding: its --algo name, its own flags and their checks, its
-// part of config.json, and how to build it. Its settings live in the run's
-// PluginSettings; the shared ones (seed, population, sigma, ...) are
-// AlgorithmSettings. registry.cpp lists every binding.
+// task's TaskBinding: its --algo name, its settings (their flags, checks and
+// part of config.json come from their entries, settings_schema.hpp), and how
+// to build it. Its settings live in the run's PluginSettings; the shared ones
+// (seed, population, sigma, ...) are AlgorithmSettings. registry.cpp lists
+// every binding.
 #include <CLI/CLI.hpp>
 #include <cstddef>
 #include <functional>
@@ -13,22 +14,23 @@
 #include <vector>
 
 #include "algorithms/algorithm.hpp"
+#include "algorithms/bindings/settings_schema.hpp"
 #include "engine/plugin_settings.hpp"
 
 namespace serene {
 
 struct AlgorithmBinding {
   std::string name;  // --algo
-  // Registers the algorithm's flags, bound to its settings in `own`.
-  std::function<void(CLI::App& app, PluginSettings& own)> add_options = [](CLI::App&, PluginSettings&) {};
-  // Throws std::invalid_argument, naming the flag, for a setting it cannot run with.
+  // The settings it reads beyond the shared ones: its own, and any it reads
+  // from another algorithm (CMA-ME seeds its grid with ME's --me-initial).
+  SettingsSchema<PluginSettings> settings;
+  // Checks across settings, beyond each one's own range; throws
+  // std::invalid_argument naming the flag.
   std::function<void(const PluginSettings& own)> check = [](const PluginSettings&) {};
-  // Adds its settings, as resolved for `problem`, to config.json's
-  // "algorithm_settings"; `read` takes them back from there.
+  // What config.json's "algorithm_settings" records beyond the settings, as
+  // they resolve for `problem` (SERENE's stagnation window, the grid's cells).
   std::function<void(const PluginSettings& own, const ProblemInfo& problem, nlohmann::json& algorithm_settings)>
-      describe = [](const PluginSettings&, const ProblemInfo&, nlohmann::json&) {};
-  std::function<void(const nlohmann::json& algorithm_settings, PluginSettings& own)> read =
-      [](const nlohmann::json&, PluginSettings&) {};
+      resolve = [](const PluginSettings&, const ProblemInfo&, nlohmann::json&) {};
   // Builds the algorithm; may throw std::invalid_argument.
   std::function<std::unique_ptr<Algorithm>(const AlgorithmSettings& shared, const PluginSettings& own,
                                            std::size_t genome_size)>
@@ -45,6 +47,19 @@ AlgorithmBinding shared_settings_only(std::string name) {
   };
   return binding;
 }
+
+// The settings every algorithm reads (--pop-size, --sigma, ...), kept in
+// AlgorithmSettings; config.json has them at the top of "algorithm_settings".
+const SettingsSchema<AlgorithmSettings>& shared_settings_schema();
+
+// The algorithm's settings, as resolved for `problem`, into config.json's
+// "algorithm_settings"; read_algorithm_settings takes them back.
+void describe_algorithm_settings(const AlgorithmBinding& binding, const PluginSettings& own,
+                                 const ProblemInfo& problem, nlohmann::json& algorithm_settings);
+void read_algorithm_settings(const AlgorithmBinding& binding, const nlohmann::json& algorithm_settings,
+                             PluginSettings& own);
+// Each setting's check, then the binding's own.
+void check_algorithm_settings(const AlgorithmBinding& binding, const PluginSettings& own);
 
 // Every algorithm, in the order --algo lists them.
 const std::vector<AlgorithmBinding>& algorithm_bindings();

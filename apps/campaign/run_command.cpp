@@ -34,7 +34,7 @@ nlohmann::json check_run_flags(const TaskBinding& task, const std::vector<std::s
     parse_arguments(app, flags);
     check_run_config(config);
     task.make_evaluator(TaskRuntime{1, config.episode_steps, config.search.seed, config.math}, config.own);
-    return task.describe(config.own);
+    return describe_task_settings(task, config.own);
   } catch (const CLI::CallForHelp&) {
     throw std::invalid_argument("run flags after --: --help is not a run flag");
   } catch (const std::exception& refused) {

@@ -10,16 +10,20 @@ settings.
 Settings are the binary's flags as keywords: ``--pop-size 50`` is ``pop_size=50``,
 ``--chunk-size 2000`` is ``chunk_size=2000``; the shared ones (pop_size,
 offspring_per_parent, sigma, archive_additions, novelty_k) and the algorithm's own.
-A setting left out keeps the binary's default; an unknown one is a ValueError.
+A setting left out keeps the binary's default; an unknown one or a value out of
+range is a ValueError, a value of the wrong type a TypeError, each one line naming
+the setting. Each class's docstring lists its settings (their entries in the
+compiled core, which the flags and docs/cli.md also come from).
 """
 import json
-from typing import Any, Callable, Dict, Optional, Tuple, Union
+from typing import Any, Callable, Dict, Optional, Union
 
 import numpy as np
 
 from serene import _core
 from serene._arguments import INT64_MAX, UINT64_MAX, whole_number
 from serene._seam import Evaluations, Problem
+from serene._settings_docs import REFERENCE, document
 from serene._tables import archive_key, parse_table
 
 
@@ -48,7 +52,6 @@ class Algorithm:
     """A search algorithm on ``problem`` (a serene.Problem, or a task: its problem)."""
 
     name = ""
-    borrows: Tuple[str, ...] = ()  # algorithms whose flags this one also reads
 
     def __init__(self, problem: Union[Problem, Any], *, seed: int = _core.default_seed,
                  budget: int = _core.default_budget, metrics_every: int = _core.default_metrics_every,
@@ -60,8 +63,8 @@ class Algorithm:
         budget = whole_number("budget", budget, 1, INT64_MAX)
         metrics_every = whole_number("metrics_every", metrics_every, 1, INT64_MAX)
         self.problem = problem
-        self._run = _core.Run(self.name, list(self.borrows), problem.genome_size, list(problem.bd_bounds), problem.reward_areas,
-                              seed, budget, metrics_every, settings)
+        self._run = _core.Run(self.name, problem.genome_size, list(problem.bd_bounds), problem.reward_areas, seed,
+                              budget, metrics_every, settings)
 
     def ask(self) -> Optional[np.ndarray]:
         """The next genomes to evaluate, float64[n, genome_size]; the same batch
@@ -136,10 +139,7 @@ class Algorithm:
 
 
 class Serene(Algorithm):
-    """SERENE: novelty search and reward emitters sharing the budget chunk by chunk
-    (own settings: chunk_size, emitter_pop_size, bootstrap_generations,
-    stagnation_window, novelty_exclusion, emitter_sigma_at, emitter_sigma_scale,
-    bootstrap_rule, improvement_baseline, parallel_emitters)."""
+    """SERENE: novelty search and reward emitters sharing the budget chunk by chunk."""
     name = "serene"
 
 
@@ -154,20 +154,22 @@ class Nsga2(Algorithm):
 
 
 class MapElites(Algorithm):
-    """MAP-Elites (own settings: me_initial, me_batch)."""
+    """MAP-Elites."""
     name = "me"
 
 
 class CmaMe(Algorithm):
-    """CMA-ME (own settings: cmame_emitters, cmame_population, cmame_sigma0, cmame_ranking;
-    and MAP-Elites' me_initial, the random genomes that seed the grid)."""
+    """CMA-ME."""
     name = "cmame"
-    borrows = ("me",)
 
 
 class RandomSearch(Algorithm):
     """Random search (the shared settings only; pop_size: genomes per generation)."""
     name = "rnd"
 
+
+document(Algorithm, "Settings every algorithm takes", REFERENCE["shared"])
+for _algorithm in (Serene, NoveltySearch, Nsga2, MapElites, CmaMe, RandomSearch):
+    document(_algorithm, "Own settings", REFERENCE["algorithms"][_algorithm.name])
 
 __all__ = ["Algorithm", "Archive", "Serene", "NoveltySearch", "Nsga2", "MapElites", "CmaMe", "RandomSearch"]

@@ -17,6 +17,7 @@ from serene import _core
 from serene._arguments import INT32_MAX, UINT64_MAX, text, whole_number
 from serene._assets import SHIPPED_ANT_MODEL, SHIPPED_MAZE, asset_path
 from serene._seam import Evaluations, Problem
+from serene._settings_docs import REFERENCE, document
 
 
 class Task:
@@ -103,5 +104,9 @@ class AntMaze(Task):
         super().__init__(backend=backend, model=model or asset_path(SHIPPED_ANT_MODEL), reset_noise=reset_noise,
                          **runtime)
 
+
+for _task in (HardMaze, Curling, RedundantArm, AntMaze):
+    if _task.name in REFERENCE["tasks"]:
+        document(_task, "Settings", REFERENCE["tasks"][_task.name])
 
 __all__ = ["Task", "HardMaze", "Curling", "RedundantArm", "AntMaze"]

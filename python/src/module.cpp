@@ -1,7 +1,7 @@
 // serene._core: the tasks and algorithms of the project for the Python
 // package serene (python/serene), which gives them their public names
 // (docs/python.md). Settings are read by each binding's own flags
-// (flag_settings.hpp); arrays cross the seam in array_seam.cpp.
+// (keyword_settings.hpp); arrays cross the seam in array_seam.cpp.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -14,33 +14,49 @@
 #include "experiment/run_files.hpp"
 #include "python/src/array_seam.hpp"
 #include "python/src/ask_tell_run.hpp"
-#include "python/src/flag_settings.hpp"
+#include "python/src/keyword_settings.hpp"
+#include "python/src/settings_reference.hpp"
 
 namespace serene {
 
 namespace {
 
 // Python keyword settings as flag text: whole numbers as such, reals in hex
-// (exact), names as given.
-std::vector<FlagSetting> flag_settings(const py::dict& settings) {
+// (exact), names as given; with their Python types for the check.
+std::vector<GivenSetting> given_settings(const py::dict& settings) {
   const py::module_ numbers = py::module_::import("numbers"), builtins = py::module_::import("builtins");
-  std::vector<FlagSetting> flags;
+  std::vector<GivenSetting> given;
   for (const auto& [key, value] : settings) {
-    const std::string keyword = py::str(key);
-    std::string text;
-    if (py::isinstance<py::bool_>(value) ||
-        !(py::isinstance(value, numbers.attr("Real")) || py::isinstance<py::str>(value)))
-      throw py::value_error("setting '" + keyword + "' must be a number or a name (got " +
-                            py::str(py::type::of(value).attr("__name__")).cast<std::string>() + ")");
-    if (py::isinstance(value, numbers.attr("Integral")))
-      text = py::str(builtins.attr("int")(value));
-    else if (py::isinstance<py::str>(value))
-      text = value.cast<std::string>();
-    else
-      text = py::str(builtins.attr("float")(value).attr("hex")());
-    flags.emplace_back(keyword, text);
+    GivenSetting setting;
+    setting.keyword = py::str(key);
+    std::string repr = py::repr(value);
+    if (repr.size() > 40) repr = repr.substr(0, 37) + "...";
+    setting.description = py::str(py::type::of(value).attr("__name__")).cast<std::string>() + " " + repr;
+    if (py::isinstance<py::bool_>(value)) {
+      setting.type = GivenType::other;
+    } else if (py::isinstance(value, numbers.attr("Integral"))) {
+      setting.type = GivenType::whole;
+      setting.text = py::str(builtins.attr("int")(value));
+    } else if (py::isinstance(value, numbers.attr("Real"))) {
+      setting.type = GivenType::real;
+      setting.text = py::str(builtins.attr("float")(value).attr("hex")());
+    } else if (py::isinstance<py::str>(value)) {
+      setting.type = GivenType::text;
+      setting.text = value.cast<std::string>();
+    }
+    given.push_back(setting);
   }
-  return flags;
+  return given;
+}
+
+// Parses keyword settings; a value of the wrong type is Python's TypeError.
+void parse_keywords(CLI::App& app, const std::vector<SettingInfo>& accepted, const py::dict& settings,
+                    const std::string& owner) {
+  try {
+    parse_keyword_settings(app, accepted, given_settings(settings), owner);
+  } catch (const SettingTypeError& error) {
+    throw py::type_error(error.what());
+  }
 }
 
 // Checks for Ctrl-C while ask() or tell() waits: KeyboardInterrupt.
@@ -62,10 +78,8 @@ class PythonTask {
              const py::dict& settings)
       : binding_(make_task_binding(name)) {
     CLI::App app;
-    binding_.add_options(app, own_);
-    const std::vector<std::string> accepted =
-        flags_registered_by([&](CLI::App& scratch) { binding_.add_options(scratch, own_); });
-    parse_flag_settings(app, accepted, flag_settings(settings), name);
+    add_setting_options(app, binding_.settings, own_);
+    parse_keywords(app, infos_of(binding_.settings), settings, name);
     runtime_ = TaskRuntime{threads, episode_steps > 0 ? episode_steps : binding_.default_episode_steps, seed,
                            value_named(kMathModes, math, "math")};
     default_ = &evaluator(threads);
@@ -73,7 +87,7 @@ class PythonTask {
 
   py::tuple problem() const { return problem_tuple(default_->problem()); }
   std::vector<std::string> state_columns() const { return default_->final_state_columns(); }
-  std::string settings_json() const { return binding_.describe(own_).dump(); }
+  std::string settings_json() const { return describe_task_settings(binding_, own_).dump(); }
 
   py::dict evaluate(const py::handle& genomes, int threads) {
     const GenomeMatrix matrix = genomes_from_array(genomes, default_->problem().genome_size);
@@ -114,37 +128,28 @@ class PythonTask {
   }
 };
 
-// The keywords an algorithm takes: the shared settings' flags, its binding's
-// and those of the bindings it borrows settings from (CMA-ME: ME's --me-initial).
-std::vector<std::string> accepted_flags(const AlgorithmBinding& binding, const std::vector<std::string>& borrows) {
-  return flags_registered_by([&](CLI::App& app) {
-    AlgorithmSettings shared;
-    PluginSettings own;
-    add_search_options(app, shared);
-    binding.add_options(app, own);
-    for (const std::string& lender : borrows) find_algorithm(lender).add_options(app, own);
-  });
-}
-
 // An algorithm's ask/tell run, with its settings read as the binaries' flags.
 class PythonRun {
  public:
-  PythonRun(const std::string& algorithm, const std::vector<std::string>& borrows, long genome_size,
+  PythonRun(const std::string& algorithm, long genome_size,
             const BdBounds& bd_bounds, int reward_areas, std::uint64_t seed, long budget, long metrics_every,
             const py::dict& settings) {
     const AlgorithmBinding& binding = find_algorithm(algorithm);
     const ProblemInfo problem = problem_from_python(genome_size, bd_bounds, reward_areas);
     AlgorithmSettings shared = settings_with_seed(seed);
     PluginSettings own;
-    CLI::App app;  // as the binaries': every algorithm's flags over one PluginSettings
+    CLI::App app;
     add_search_options(app, shared);
-    for (const AlgorithmBinding& each : algorithm_bindings()) each.add_options(app, own);
-    parse_flag_settings(app, accepted_flags(binding, borrows), flag_settings(settings), algorithm);
+    add_setting_options(app, binding.settings, own);
+    std::vector<SettingInfo> accepted = infos_of(shared_settings_schema());
+    for (const SettingInfo& info : infos_of(binding.settings)) accepted.push_back(info);
+    parse_keywords(app, accepted, settings, algorithm);
     check_search_settings(shared);
-    binding.check(own);
+    check_algorithm_settings(binding, own);
     if (metrics_every < 1) throw py::value_error("metrics_every must be at least 1");
     nlohmann::json described = {{"seed", seed}, {"budget", budget}};
-    binding.describe(own, problem, described);
+    write_settings(shared_settings_schema(), shared, described);
+    describe_algorithm_settings(binding, own, problem, described);
     settings_json_ = described.dump();
     run_ = std::make_unique<AskTellRun>(binding.make(shared, own, problem.genome_size), problem, budget, metrics_every);
   }
@@ -226,6 +231,8 @@ PYBIND11_MODULE(_core, module) {
   module.doc() = "The compiled core of the serene package; use serene.tasks and serene.algorithms.";
   module.def("task_names", &built_task_names, "Tasks built into this module (the ant maze needs MuJoCo).");
   module.def("algorithm_names", &algorithm_names, "Algorithms by their --algo names.");
+  module.def("settings_reference", &settings_reference,
+             "Every algorithm's and built task's settings: flag, keyword, type, range or choices, default, help.");
   module.attr("default_budget") = RunConfig().budget;
   module.attr("default_metrics_every") = RunConfig().metrics_every;
   module.attr("default_seed") = RunConfig().search.seed;
@@ -241,9 +248,8 @@ PYBIND11_MODULE(_core, module) {
       .def("evaluate", &PythonTask::evaluate, py::arg("genomes"), py::arg("threads"));
 
   py::class_<PythonRun>(module, "Run")
-      .def(py::init<const std::string&, const std::vector<std::string>&, long, const BdBounds&, int, std::uint64_t,
-                    long, long, const py::dict&>(),
-           py::arg("algorithm"), py::arg("borrows"), py::arg("genome_size"), py::arg("bd_bounds"),
+      .def(py::init<const std::string&, long, const BdBounds&, int, std::uint64_t, long, long, const py::dict&>(),
+           py::arg("algorithm"), py::arg("genome_size"), py::arg("bd_bounds"),
            py::arg("reward_areas"), py::arg("seed"), py::arg("budget"), py::arg("metrics_every"), py::arg("settings"))
       .def("ask", &PythonRun::ask)
       .def("tell", &PythonRun::tell, py::arg("bd"), py::arg("reward"), py::arg("area"))

@@ -128,7 +128,7 @@ def test_settings_are_checked_by_the_algorithms_flags():
         algorithms.Serene(POINT, chunk_size=2)
     with pytest.raises(ValueError, match="--cmame-ranking"):
         algorithms.CmaMe(POINT, cmame_ranking="best")
-    with pytest.raises(ValueError, match="must be a number or a name"):
+    with pytest.raises(TypeError, match=re.escape("me: me_batch must be a whole number (got list [1])")):
         algorithms.MapElites(POINT, me_batch=[1])
     with pytest.raises(ValueError, match=re.escape("budget must be in 1..9223372036854775807 (got 0)")):
         algorithms.RandomSearch(POINT, budget=0)

@@ -2,7 +2,7 @@
 
 #include <mutex>
 
-#include "algorithms/bindings/named_option.hpp"
+#include "algorithms/bindings/setting_kinds.hpp"
 #include "tasks/antmaze/antmaze_evaluator.hpp"
 
 namespace serene {
@@ -24,33 +24,25 @@ TaskBinding antmaze_binding() {
   task.name = "antmaze";
   task.default_episode_steps = antmaze::kEpisodeSteps;
   task.evaluator_uses_seed = true;  // the reset noise
-  task.add_options = [](CLI::App& app, PluginSettings& own) {
-    AntmazeFlags& flags = own.get<AntmazeFlags>();
-    add_named_option(app, "--backend", flags.backend, antmaze::kBackends,
-                     "Physics: mujoco (MuJoCo 2.2.2, the reference) or soa (the project's own, faster; "
-                     "docs/tasks/antmaze.md)");
-    app.add_option("--model", flags.model_path, "MJCF model of the ant in the maze")->capture_default_str();
-    add_named_option(app, "--reset-noise", flags.reset_noise, kResetNoise,
-                     "on: every episode starts from qpos0 + U(-0.1, 0.1), velocity N(0, 0.1^2), drawn once from "
-                     "--seed (the original); off: from qpos0 at rest");
+  task.settings = {
+      // Run folders from before the SoA backend ran on MuJoCo.
+      absent_in_older_runs(choice_setting({"--backend", "", "backend",
+                                           "Physics: mujoco (MuJoCo 2.2.2, the reference) or soa (the project's own, "
+                                           "faster; docs/tasks/antmaze.md)",
+                                           ""},
+                                          in_plugin(&AntmazeFlags::backend), antmaze::kBackends)),
+      path_setting({"--model", "", "model", "MJCF model of the ant in the maze", ""},
+                   in_plugin(&AntmazeFlags::model_path), "the shipped model"),
+      choice_setting({"--reset-noise", "", "reset_noise",
+                      "on: every episode starts from qpos0 + U(-0.1, 0.1), velocity N(0, 0.1^2), drawn once from "
+                      "--seed (the original); off: from qpos0 at rest",
+                      ""},
+                     in_plugin(&AntmazeFlags::reset_noise), kResetNoise),
   };
-  task.describe = [](const PluginSettings& own) {
-    const AntmazeFlags flags = own.value<AntmazeFlags>();
+  task.resolve = [](const PluginSettings&, nlohmann::json& settings) {
+    settings["frame_skip"] = antmaze::kFrameSkip;
     // Reward areas in BD units (to_bd's centre and scale), for plots.
-    return nlohmann::json{
-        {"backend", name_of(antmaze::kBackends, flags.backend)},
-        {"model", flags.model_path},
-        {"reset_noise", name_of(kResetNoise, flags.reset_noise)},
-        {"frame_skip", antmaze::kFrameSkip},
-        {"reward_areas", reward_areas_json(antmaze::kRewardAreas, antmaze::kArenaCentre, antmaze::kArenaSize)}};
-  };
-  task.read = [](const nlohmann::json& settings, PluginSettings& own) {
-    AntmazeFlags& flags = own.get<AntmazeFlags>();
-    // Run folders from before the SoA backend ran on MuJoCo.
-    flags.backend = settings.contains("backend") ? value_named(antmaze::kBackends, settings.at("backend"), "backend")
-                                                 : antmaze::Backend::mujoco;
-    settings.at("model").get_to(flags.model_path);
-    flags.reset_noise = value_named(kResetNoise, settings.at("reset_noise"), "reset_noise");
+    settings["reward_areas"] = reward_areas_json(antmaze::kRewardAreas, antmaze::kArenaCentre, antmaze::kArenaSize);
   };
   task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     const AntmazeFlags flags = own.value<AntmazeFlags>();

@@ -1,6 +1,5 @@
 #include "tasks/curling/curling_binding.hpp"
 
-#include "algorithms/bindings/named_option.hpp"
 #include "experiment/task_file_option.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
 
@@ -29,22 +28,15 @@ TaskBinding curling_binding() {
   TaskBinding task;
   task.name = "curling";
   task.default_episode_steps = curling::kEpisodeSteps;
-  task.add_options = [](CLI::App& app, PluginSettings& own) {
-    add_named_option(app, "--backend", own.get<CurlingFlags>().backend, curling::kBackends,
-                     "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)");
-    add_reward_area_task_file(app, own.get<CurlingFlags>().task_file);
+  task.settings = {
+      choice_setting({"--backend", "", "backend",
+                      "Physics: soa (hand-written, fast) or box2d (Box2D 2.4.1, the original setup)", ""},
+                     in_plugin(&CurlingFlags::backend), curling::kBackends),
+      reward_area_task_file_setting(in_plugin(&CurlingFlags::task_file)),
   };
-  task.describe = [](const PluginSettings& own) {
-    const CurlingFlags flags = own.value<CurlingFlags>();
-    nlohmann::json settings{{"backend", name_of(curling::kBackends, flags.backend)},
-                            {"reward_areas", reward_areas_json(flags.task_file.areas)},
-                            {"walls", walls_json()}};
-    describe_task_file(flags.task_file, settings);
-    return settings;
-  };
-  task.read = [](const nlohmann::json& settings, PluginSettings& own) {
-    own.get<CurlingFlags>().backend = value_named(curling::kBackends, settings.at("backend"), "backend");
-    read_task_file_record(settings, own.get<CurlingFlags>().task_file);
+  task.resolve = [](const PluginSettings& own, nlohmann::json& settings) {
+    settings["reward_areas"] = reward_areas_json(own.value<CurlingFlags>().task_file.areas);
+    settings["walls"] = walls_json();
   };
   task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     curling::CurlingSettings settings;

@@ -1,6 +1,5 @@
 #include "tasks/redarm/redarm_binding.hpp"
 
-#include "algorithms/bindings/named_option.hpp"
 #include "experiment/task_file_option.hpp"
 #include "tasks/redarm/redarm_evaluator.hpp"
 
@@ -19,22 +18,16 @@ TaskBinding redarm_binding() {
   TaskBinding task;
   task.name = "redarm";
   task.default_episode_steps = redarm::kEpisodeSteps;
-  task.add_options = [](CLI::App& app, PluginSettings& own) {
-    add_named_option(app, "--reward-mode", own.get<RedarmFlags>().reward_mode, redarm::kRewardModes,
-                     "final: reward from the end effector at the episode's end (the paper); "
-                     "stop: only arms stopped by an illegal move are rewarded (the released code)");
-    add_reward_area_task_file(app, own.get<RedarmFlags>().task_file);
+  task.settings = {
+      choice_setting({"--reward-mode", "", "reward_mode",
+                      "final: reward from the end effector at the episode's end (the paper); "
+                      "stop: only arms stopped by an illegal move are rewarded (the released code)",
+                      ""},
+                     in_plugin(&RedarmFlags::reward_mode), redarm::kRewardModes),
+      reward_area_task_file_setting(in_plugin(&RedarmFlags::task_file)),
   };
-  task.describe = [](const PluginSettings& own) {
-    const RedarmFlags flags = own.value<RedarmFlags>();
-    nlohmann::json settings{{"reward_mode", name_of(redarm::kRewardModes, flags.reward_mode)},
-                            {"reward_areas", reward_areas_json(flags.task_file.areas)}};
-    describe_task_file(flags.task_file, settings);
-    return settings;
-  };
-  task.read = [](const nlohmann::json& settings, PluginSettings& own) {
-    own.get<RedarmFlags>().reward_mode = value_named(redarm::kRewardModes, settings.at("reward_mode"), "reward_mode");
-    read_task_file_record(settings, own.get<RedarmFlags>().task_file);
+  task.resolve = [](const PluginSettings& own, nlohmann::json& settings) {
+    settings["reward_areas"] = reward_areas_json(own.value<RedarmFlags>().task_file.areas);
   };
   task.make_evaluator = [](const TaskRuntime& runtime, const PluginSettings& own) {
     redarm::RedarmSettings settings;

@@ -1,0 +1,146 @@
+// Each plug-in's settings schema (algorithms/bindings/setting.hpp) is the one
+// definition of its settings: every entry has its flag on the command line,
+// its value in config.json, and reads back from there unchanged.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "algorithms/bindings/algorithm_binding.hpp"
+#include "algorithms/serene_settings.hpp"
+#include "apps/campaign/task_registry.hpp"
+#include "experiment/run_config.hpp"
+
+namespace serene {
+namespace {
+
+// A value of the entry off its default, as a flag's text; "" for a path,
+// whose value must name a file.
+std::string off_default(const SettingInfo& info) {
+  switch (info.kind) {
+    case SettingKind::whole: {
+      const std::string least = info.range.substr(info.range.rfind(' ') + 1);
+      const long minimum = std::stol(info.range.find("..") != std::string::npos ? info.range : least);
+      return std::to_string(std::stol(info.default_text) == minimum ? minimum + 1 : minimum);
+    }
+    case SettingKind::real: return std::to_string(2 * std::stod(info.default_text));
+    case SettingKind::choice:
+      for (const std::string& choice : info.choices)
+        if (choice != info.default_text) return choice;
+      return "";
+    case SettingKind::text: return "";
+  }
+  return "";
+}
+
+// Every setting the task binary takes, once (CMA-ME reads ME's --me-initial too).
+std::vector<SettingInfo> every_entry(const TaskBinding& task) {
+  std::vector<SettingInfo> entries = infos_of(shared_settings_schema());
+  const auto add = [&entries](const SettingInfo& info) {
+    for (const SettingInfo& known : entries)
+      if (known.words.flag == info.words.flag) return;
+    entries.push_back(info);
+  };
+  for (const AlgorithmBinding& binding : algorithm_bindings())
+    for (const SettingInfo& info : infos_of(binding.settings)) add(info);
+  for (const SettingInfo& info : infos_of(task.settings)) add(info);
+  return entries;
+}
+
+TEST(SettingsSchema, EveryEntryIsAFlagOfEveryTaskBinary) {
+  for (const std::string& name : built_task_names()) {
+    SCOPED_TRACE(name);
+    const TaskBinding task = make_task_binding(name);
+    RunConfig config = default_run_config(task, RankWorld());
+    CLI::App app;
+    add_run_options(app, config, task);
+    for (const SettingInfo& info : every_entry(task)) {
+      const CLI::Option* option = nullptr;
+      for (const CLI::Option* candidate : app.get_options({}))
+        if (candidate->check_lname(info.words.flag.substr(2))) option = candidate;
+      for (const CLI::App* group : app.get_subcommands({}))
+        for (const CLI::Option* candidate : group->get_options())
+          if (candidate->check_lname(info.words.flag.substr(2))) option = candidate;
+      EXPECT_NE(option, nullptr) << info.words.flag;
+    }
+  }
+}
+
+TEST(SettingsSchema, AnEntryOfTwoAlgorithmsIsTheSameSetting) {
+  std::map<std::string, std::string> place_of_flag;
+  for (const AlgorithmBinding& binding : algorithm_bindings())
+    for (const SettingInfo& info : infos_of(binding.settings)) {
+      const std::string place = info.words.section + "/" + info.words.key + " " + info.words.help;
+      const auto [known, added] = place_of_flag.emplace(info.words.flag, place);
+      EXPECT_TRUE(added || known->second == place) << info.words.flag << " in " << binding.name;
+    }
+}
+
+TEST(SettingsSchema, EveryEntryOffItsDefaultRoundTripsThroughConfigJson) {
+  for (const std::string& name : built_task_names()) {
+    const TaskBinding task = make_task_binding(name);
+    ProblemInfo problem;
+    problem.genome_size = 20;
+    for (const AlgorithmBinding& algorithm : algorithm_bindings()) {
+      SCOPED_TRACE(name + " " + algorithm.name);
+      std::vector<std::string> flags = {"--algo", algorithm.name};
+      std::vector<SettingInfo> read_here = infos_of(shared_settings_schema());
+      for (const SettingInfo& info : infos_of(algorithm.settings)) read_here.push_back(info);
+      for (const SettingInfo& info : infos_of(task.settings)) read_here.push_back(info);
+      for (const SettingInfo& info : every_entry(task))
+        if (!off_default(info).empty()) flags.insert(flags.end(), {info.words.flag, off_default(info)});
+      RunConfig config = default_run_config(task, RankWorld());
+      CLI::App app;
+      add_run_options(app, config, task);
+      std::vector<std::string> arguments(flags.rbegin(), flags.rend());
+      app.parse(arguments);
+      const nlohmann::json record = config_json(config, task, problem);
+      RunConfig default_config = default_run_config(task, RankWorld());
+      default_config.algorithm = algorithm.name;
+      const nlohmann::json defaults = config_json(default_config, task, problem);
+      for (const SettingInfo& info : read_here) {
+        if (off_default(info).empty()) continue;
+        const std::string part = std::find_if(task.settings.begin(), task.settings.end(), [&](const auto& setting) {
+                                   return setting.info.words.flag == info.words.flag;
+                                 }) != task.settings.end()
+                                     ? "task_settings"
+                                     : "algorithm_settings";
+        const nlohmann::json& section = section_of(record.at(part), info);
+        ASSERT_TRUE(section.contains(info.words.key)) << info.words.flag;
+        EXPECT_NE(section.at(info.words.key), section_of(defaults.at(part), info).value(info.words.key, nlohmann::json()))
+            << info.words.flag;
+      }
+      RunConfig read = default_run_config(task, RankWorld());
+      read_result_settings(record, task, read);
+      EXPECT_EQ(config_json(read, task, problem), record);
+    }
+  }
+}
+
+TEST(SettingsSchema, ASettingRecordedOnlyWhenSetReadsBackAsItsDefault) {
+  const TaskBinding task = make_task_binding("redarm");
+  RunConfig config = default_run_config(task, RankWorld());
+  config.algorithm = "serene";
+  config.own.get<SereneSettings>().parallel_emitters = 3;
+  config.own.get<SereneSettings>().emitter_sigma_scale = EmitterSigmaScale::distance;
+  const nlohmann::json older = config_json(default_run_config(task, RankWorld()), task, ProblemInfo{});
+  EXPECT_FALSE(older.at("algorithm_settings").at("serene").contains("parallel_emitters"));
+  EXPECT_FALSE(older.at("algorithm_settings").at("serene").contains("emitter_sigma_scale"));
+  read_result_settings(older, task, config);  // a run of the builds before them
+  EXPECT_EQ(config.own.value<SereneSettings>().parallel_emitters, 1u);
+  EXPECT_EQ(config.own.value<SereneSettings>().emitter_sigma_scale, EmitterSigmaScale::per_gene);
+}
+
+TEST(SettingsSchema, AValueOutOfRangeIsRefusedNamingItsFlag) {
+  AlgorithmSettings shared;
+  shared.novelty_k = 0;
+  try {
+    check_search_settings(shared);
+    FAIL() << "accepted --novelty-k 0";
+  } catch (const std::invalid_argument& refused) {
+    EXPECT_STREQ(refused.what(), "--novelty-k must be at least 1 (got 0)");
+  }
+}
+
+}  // namespace
+}  // namespace serene
