@@ -139,6 +139,8 @@ def table(entries: List[Entry]) -> List[str]:
 
 def cli_tables(reference: Dict[str, Any]) -> str:
     lines = [BEGIN, "", "Settings every algorithm takes:", ""] + table(reference["shared"])
+    shared_only = [name for name, entries in reference["algorithms"].items() if not entries]
+    lines += ["", "%s: these settings only." % ", ".join("`--algo %s`" % name for name in shared_only)]
     for name, entries in reference["algorithms"].items():
         if entries:
             lines += ["", "`--algo %s`:" % name, ""] + table(entries)
