@@ -16,7 +16,7 @@ the setting. Each class's docstring lists its settings (their entries in the
 compiled core, which the flags and docs/cli.md also come from).
 """
 import json
-from typing import Any, Callable, Dict, Optional, Union
+from typing import TYPE_CHECKING, Any, Callable, Dict, Optional, Union
 
 import numpy as np
 
@@ -25,6 +25,11 @@ from serene._arguments import INT64_MAX, UINT64_MAX, whole_number
 from serene._seam import Evaluations, Problem
 from serene._settings_docs import REFERENCE, document
 from serene._tables import archive_key, parse_table
+
+if TYPE_CHECKING:  # each algorithm's keyword settings, typed by the stubs of _core (scripts/settings_reference.py)
+    from typing import Unpack
+
+    from serene._core import CmameSettings, MeSettings, Nsga2Settings, NsSettings, RndSettings, SereneSettings
 
 
 class Archive:
@@ -142,30 +147,54 @@ class Serene(Algorithm):
     """SERENE: novelty search and reward emitters sharing the budget chunk by chunk."""
     name = "serene"
 
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[SereneSettings]) -> None: ...
+
 
 class NoveltySearch(Algorithm):
     """Novelty Search (the shared settings only)."""
     name = "ns"
+
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[NsSettings]) -> None: ...
 
 
 class Nsga2(Algorithm):
     """NSGA-II on (novelty, reward) (the shared settings only)."""
     name = "nsga2"
 
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[Nsga2Settings]) -> None: ...
+
 
 class MapElites(Algorithm):
     """MAP-Elites."""
     name = "me"
+
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[MeSettings]) -> None: ...
 
 
 class CmaMe(Algorithm):
     """CMA-ME."""
     name = "cmame"
 
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[CmameSettings]) -> None: ...
+
 
 class RandomSearch(Algorithm):
     """Random search (the shared settings only; pop_size: genomes per generation)."""
     name = "rnd"
+
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[RndSettings]) -> None: ...
 
 
 document(Algorithm, "Settings every algorithm takes", REFERENCE["shared"])

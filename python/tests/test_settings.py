@@ -1,6 +1,8 @@
 """The keyword settings come from the settings' entries of the compiled core: their
 types are checked in one line naming the setting, the CLI and Python take the same
 names, and the stubs and docs/cli.md's tables made from the entries are current."""
+import ast
+import inspect
 import os
 import re
 import subprocess
@@ -84,3 +86,26 @@ def test_docstrings_list_every_setting_with_its_type_and_default():
 def test_stubs_and_cli_tables_are_those_the_entries_make():
     result = subprocess.run([sys.executable, SCRIPT, "--check"], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
+
+
+def typed_dicts_of_the_stubs():
+    """Each TypedDict of serene/_core.pyi: its keys."""
+    stub = ast.parse(open(os.path.join(os.path.dirname(_core.__file__), "_core.pyi"), encoding="utf-8").read())
+    return {node.name: {field.target.id for field in node.body if isinstance(field, ast.AnnAssign)}
+            for node in stub.body if isinstance(node, ast.ClassDef) and "TypedDict" in map(ast.unparse, node.bases)}
+
+
+def test_each_algorithm_types_its_keywords_with_the_typed_dict_of_its_entries():
+    typed_dicts = typed_dicts_of_the_stubs()
+    typed = {}
+    for node in ast.walk(ast.parse(inspect.getsource(algorithms))):
+        if isinstance(node, ast.ClassDef):
+            names = [statement.value.value for statement in node.body if isinstance(statement, ast.Assign)
+                     and ast.unparse(statement.targets[0]) == "name"]
+            inits = [init for init in ast.walk(node) if isinstance(init, ast.FunctionDef) and init.name == "__init__"]
+            if names and names[0] and inits:  # the base class, named "", takes any
+                typed[names[0]] = re.fullmatch(r"Unpack\[(\w+)\]", ast.unparse(inits[0].args.kwarg.annotation)).group(1)
+    assert set(typed) == set(ALGORITHMS)
+    for name, typed_dict in typed.items():
+        keywords = {entry["keyword"] for entry in REFERENCE["shared"] + REFERENCE["algorithms"][name]}
+        assert typed_dicts[typed_dict] == keywords, name
