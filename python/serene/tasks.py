@@ -9,7 +9,7 @@ binary's ``--math``: "exact", the default, or the inexact "fast").
 """
 import json
 import os
-from typing import Any, Dict, List, Optional
+from typing import TYPE_CHECKING, Any, Dict, List, Optional
 
 import numpy as np
 
@@ -18,6 +18,11 @@ from serene._arguments import INT32_MAX, UINT64_MAX, text, whole_number
 from serene._assets import SHIPPED_ANT_MODEL, SHIPPED_MAZE, asset_path
 from serene._seam import Evaluations, Problem
 from serene._settings_docs import REFERENCE, document
+
+if TYPE_CHECKING:  # each task's keyword settings, typed by the stubs of _core (scripts/settings_reference.py)
+    from typing import Unpack
+
+    from serene._core import AntmazeSettings, CurlingSettings, HardmazeSettings, RedarmSettings
 
 
 class Task:
@@ -63,46 +68,53 @@ class Task:
 
 
 class HardMaze(Task):
-    """The libfastsim-compatible HardMaze; ``map``: a maze bitmap (binary PBM),
-    default the shipped maze (the package's copy)."""
+    """The libfastsim-compatible HardMaze; ``map`` defaults to the package's copy of the
+    shipped maze."""
 
     name = "hardmaze"
 
-    def __init__(self, *, map: Optional[str] = None, **runtime: Any):
-        super().__init__(map=map or asset_path(SHIPPED_MAZE), **runtime)
+    if TYPE_CHECKING:
+        def __init__(self, *, threads: Optional[int] = ..., episode_steps: Optional[int] = ..., seed: int = ...,
+                     math: str = ..., **settings: Unpack[HardmazeSettings]) -> None: ...
+    else:
+        def __init__(self, *, map: Optional[str] = None, **runtime: Any):
+            super().__init__(map=map or asset_path(SHIPPED_MAZE), **runtime)
 
 
 class Curling(Task):
-    """Curling; ``backend``: "soa" (fast, default) or "box2d" (the original setup)."""
+    """Curling (docs/tasks/curling.md)."""
 
     name = "curling"
 
-    def __init__(self, *, backend: Optional[str] = None, **runtime: Any):
-        super().__init__(backend=backend, **runtime)
+    if TYPE_CHECKING:
+        def __init__(self, *, threads: Optional[int] = ..., episode_steps: Optional[int] = ..., seed: int = ...,
+                     math: str = ..., **settings: Unpack[CurlingSettings]) -> None: ...
 
 
 class RedundantArm(Task):
-    """The 20-DoF redundant arm; ``reward_mode``: "final" (the paper, default) or "stop"."""
+    """The 20-DoF redundant arm."""
 
     name = "redarm"
 
-    def __init__(self, *, reward_mode: Optional[str] = None, **runtime: Any):
-        super().__init__(reward_mode=reward_mode, **runtime)
+    if TYPE_CHECKING:
+        def __init__(self, *, threads: Optional[int] = ..., episode_steps: Optional[int] = ..., seed: int = ...,
+                     math: str = ..., **settings: Unpack[RedarmSettings]) -> None: ...
 
 
 class AntMaze(Task):
-    """The ant maze (built only with MuJoCo); ``backend``: "mujoco" (MuJoCo 2.2.2, the
-    reference, default) or "soa" (the project's own physics, faster); ``model``: its
-    MJCF file (default: the package's copy of the shipped one); ``reset_noise``: "on" (the original, drawn from ``seed``) or "off"."""
+    """The ant maze (built only with MuJoCo); ``model`` defaults to the package's copy of
+    the shipped one; ``reset_noise`` is drawn from ``seed``."""
 
     name = "antmaze"
 
-    def __init__(self, *, backend: Optional[str] = None, model: Optional[str] = None,
-                 reset_noise: Optional[str] = None, **runtime: Any):
-        if self.name not in _core.task_names():
-            raise RuntimeError("this build of serene has no ant maze (it needs MuJoCo: libmujoco-dev)")
-        super().__init__(backend=backend, model=model or asset_path(SHIPPED_ANT_MODEL), reset_noise=reset_noise,
-                         **runtime)
+    if TYPE_CHECKING:
+        def __init__(self, *, threads: Optional[int] = ..., episode_steps: Optional[int] = ..., seed: int = ...,
+                     math: str = ..., **settings: Unpack[AntmazeSettings]) -> None: ...
+    else:
+        def __init__(self, *, model: Optional[str] = None, **runtime: Any):
+            if self.name not in _core.task_names():
+                raise RuntimeError("this build of serene has no ant maze (it needs MuJoCo: libmujoco-dev)")
+            super().__init__(model=model or asset_path(SHIPPED_ANT_MODEL), **runtime)
 
 
 for _task in (HardMaze, Curling, RedundantArm, AntMaze):

@@ -95,17 +95,28 @@ def typed_dicts_of_the_stubs():
             for node in stub.body if isinstance(node, ast.ClassDef) and "TypedDict" in map(ast.unparse, node.bases)}
 
 
-def test_each_algorithm_types_its_keywords_with_the_typed_dict_of_its_entries():
-    typed_dicts = typed_dicts_of_the_stubs()
+def typed_keywords(module):
+    """For each class of `module` with a name: the TypedDict its typed __init__ unpacks."""
     typed = {}
-    for node in ast.walk(ast.parse(inspect.getsource(algorithms))):
+    for node in ast.walk(ast.parse(inspect.getsource(module))):
         if isinstance(node, ast.ClassDef):
             names = [statement.value.value for statement in node.body if isinstance(statement, ast.Assign)
                      and ast.unparse(statement.targets[0]) == "name"]
-            inits = [init for init in ast.walk(node) if isinstance(init, ast.FunctionDef) and init.name == "__init__"]
-            if names and names[0] and inits:  # the base class, named "", takes any
+            inits = [init for init in ast.walk(node) if isinstance(init, ast.FunctionDef) and init.name == "__init__"
+                     and init.args.kwarg is not None and "Unpack" in ast.unparse(init.args.kwarg.annotation)]
+            if names and names[0] and inits:  # the base classes, named "", take any
                 typed[names[0]] = re.fullmatch(r"Unpack\[(\w+)\]", ast.unparse(inits[0].args.kwarg.annotation)).group(1)
+    return typed
+
+
+def test_each_algorithm_and_task_types_its_keywords_with_the_typed_dict_of_its_entries():
+    typed_dicts = typed_dicts_of_the_stubs()
+    typed = typed_keywords(algorithms)
     assert set(typed) == set(ALGORITHMS)
     for name, typed_dict in typed.items():
         keywords = {entry["keyword"] for entry in REFERENCE["shared"] + REFERENCE["algorithms"][name]}
         assert typed_dicts[typed_dict] == keywords, name
+    typed = typed_keywords(serene.tasks)
+    assert set(REFERENCE["tasks"]) <= set(typed)
+    for name, entries in REFERENCE["tasks"].items():
+        assert typed_dicts[typed[name]] == {entry["keyword"] for entry in entries}, name
