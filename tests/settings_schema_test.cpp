@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
@@ -140,6 +143,40 @@ TEST(SettingsSchema, AValueOutOfRangeIsRefusedNamingItsFlag) {
   } catch (const std::invalid_argument& refused) {
     EXPECT_STREQ(refused.what(), "--novelty-k must be at least 1 (got 0)");
   }
+}
+
+}  // namespace
+}  // namespace serene
+
+namespace serene {
+namespace {
+
+// Runs of the builds before the schema (tests/data/config_before_schema):
+// their config.json reads back and is written again byte for byte, so such a
+// run folder resumes and compares equal.
+TEST(SettingsSchema, AConfigJsonOfTheBuildsBeforeItIsRewrittenByteForByte) {
+  const std::filesystem::path folder = std::filesystem::path(SERENE_TEST_DATA_DIR) / "config_before_schema";
+  int files = 0;
+  for (const auto& file : std::filesystem::directory_iterator(folder)) {
+    SCOPED_TRACE(file.path().string());
+    std::ifstream in(file.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const nlohmann::json record = nlohmann::json::parse(text);
+    const TaskBinding task = make_task_binding(record.at("task").get<std::string>());
+    RunConfig config = default_run_config(task, RankWorld());
+    read_result_settings(record, task, config);
+    record.at("threads").get_to(config.threads);
+    record.at("ranks").get_to(config.ranks);
+    ProblemInfo problem;
+    const nlohmann::json& stored = record.at("problem");
+    stored.at("genome_size").get_to(problem.genome_size);
+    stored.at("bd_lower").get_to(problem.bd_lower);
+    stored.at("bd_upper").get_to(problem.bd_upper);
+    stored.at("reward_areas").get_to(problem.reward_areas);
+    EXPECT_EQ(config_json(config, task, problem).dump(2) + "\n", text);
+    ++files;
+  }
+  EXPECT_EQ(files, 6);
 }
 
 }  // namespace
