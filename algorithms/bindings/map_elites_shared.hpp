@@ -4,8 +4,8 @@
 // record in config.json's "map_elites".
 #include <nlohmann/json.hpp>
 
-#include "algorithms/algorithm.hpp"
 #include "algorithms/bindings/setting.hpp"
+#include "engine/evaluation.hpp"
 #include "engine/plugin_settings.hpp"
 
 namespace serene {
