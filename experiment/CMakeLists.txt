@@ -22,6 +22,7 @@ add_library(serene_experiment STATIC
   settings_differences.cpp
   task_binary.cpp
   task_file_option.cpp
+  task_settings.cpp
   version.cpp
 )
 # The version is defined on version.cpp alone, and the commit in a file of its own

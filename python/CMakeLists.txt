@@ -4,8 +4,9 @@
 pybind11_add_module(serene_python_core
   src/ask_tell_run.cpp
   src/array_seam.cpp
-  src/flag_settings.cpp
+  src/keyword_settings.cpp
   src/kept_run.cpp
+  src/settings_reference.cpp
   src/module.cpp
 )
 set_target_properties(serene_python_core PROPERTIES

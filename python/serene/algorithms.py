@@ -10,12 +10,15 @@ settings.
 Settings are the binary's flags as keywords: ``--pop-size 50`` is ``pop_size=50``,
 ``--chunk-size 2000`` is ``chunk_size=2000``; the shared ones (pop_size,
 offspring_per_parent, sigma, archive_additions, novelty_k) and the algorithm's own.
-A setting left out keeps the binary's default; an unknown one is a ValueError.
+A setting left out keeps the binary's default; an unknown one or a value out of
+range is a ValueError, a value of the wrong type a TypeError, each one line naming
+the setting. Each class's docstring lists its settings (their entries in the
+compiled core, which the flags and docs/cli.md also come from).
 """
 import json
 import numbers
 import os
-from typing import Any, Callable, Dict, Optional, Tuple, Union
+from typing import TYPE_CHECKING, Any, Callable, Dict, Optional, Tuple, Union
 
 import numpy as np
 
@@ -23,8 +26,14 @@ from serene import _core
 from serene._arguments import INT64_MAX, UINT64_MAX, whole_number
 from serene._progress import progress_line
 from serene._seam import Evaluations, Problem, recorded_problem
+from serene._settings_docs import REFERENCE, document
 from serene.tasks import Task
 from serene._tables import archive_key, parse_table
+
+if TYPE_CHECKING:  # each algorithm's keyword settings, typed by the stubs of _core (scripts/settings_reference.py)
+    from typing import Unpack
+
+    from serene._core import CmameSettings, MeSettings, Nsga2Settings, NsSettings, RndSettings, SereneSettings
 
 
 class Archive:
@@ -52,7 +61,6 @@ class Algorithm:
     """A search algorithm on ``problem`` (a serene.Problem, or a task: its problem)."""
 
     name = ""
-    borrows: Tuple[str, ...] = ()  # algorithms whose flags this one also reads
 
     def __init__(self, problem: Union[Problem, Any], *, seed: int = _core.default_seed,
                  budget: int = _core.default_budget, metrics_every: int = _core.default_metrics_every,
@@ -65,8 +73,8 @@ class Algorithm:
         budget = whole_number("budget", budget, 1, INT64_MAX)
         metrics_every = whole_number("metrics_every", metrics_every, 1, INT64_MAX)
         self.problem = problem
-        self._run = _core.Run(self.name, list(self.borrows), problem.genome_size, list(problem.bd_bounds), problem.reward_areas,
-                              seed, budget, metrics_every, settings)
+        self._run = _core.Run(self.name, problem.genome_size, list(problem.bd_bounds), problem.reward_areas, seed,
+                              budget, metrics_every, settings)
         self._keywords = {key: json_value(value) for key, value in settings.items()}
 
     def ask(self) -> Optional[np.ndarray]:
@@ -183,39 +191,62 @@ class Algorithm:
 
 
 class Serene(Algorithm):
-    """SERENE: novelty search and reward emitters sharing the budget chunk by chunk
-    (own settings: chunk_size, emitter_pop_size, bootstrap_generations,
-    stagnation_window, novelty_exclusion, emitter_sigma_at, emitter_sigma_scale,
-    bootstrap_rule, improvement_baseline, parallel_emitters)."""
+    """SERENE: novelty search and reward emitters sharing the budget chunk by chunk."""
     name = "serene"
+
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[SereneSettings]) -> None: ...
 
 
 class NoveltySearch(Algorithm):
     """Novelty Search (the shared settings only)."""
     name = "ns"
 
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[NsSettings]) -> None: ...
+
 
 class Nsga2(Algorithm):
     """NSGA-II on (novelty, reward) (the shared settings only)."""
     name = "nsga2"
 
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[Nsga2Settings]) -> None: ...
+
 
 class MapElites(Algorithm):
-    """MAP-Elites (own settings: me_initial, me_batch)."""
+    """MAP-Elites."""
     name = "me"
+
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[MeSettings]) -> None: ...
 
 
 class CmaMe(Algorithm):
-    """CMA-ME (own settings: cmame_emitters, cmame_population, cmame_sigma0, cmame_ranking;
-    and MAP-Elites' me_initial, the random genomes that seed the grid)."""
+    """CMA-ME."""
     name = "cmame"
-    borrows = ("me",)
+
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[CmameSettings]) -> None: ...
 
 
 class RandomSearch(Algorithm):
     """Random search (the shared settings only; pop_size: genomes per generation)."""
     name = "rnd"
 
+    if TYPE_CHECKING:
+        def __init__(self, problem: Union[Problem, Any], *, seed: int = ..., budget: int = ..., metrics_every: int = ...,
+                     **settings: Unpack[RndSettings]) -> None: ...
+
+
+document(Algorithm, "Settings every algorithm takes", REFERENCE["shared"])
+for _algorithm in (Serene, NoveltySearch, Nsga2, MapElites, CmaMe, RandomSearch):
+    document(_algorithm, "Own settings", REFERENCE["algorithms"][_algorithm.name])
 
 BY_NAME = {algorithm.name: algorithm for algorithm in (Serene, NoveltySearch, Nsga2, MapElites, CmaMe, RandomSearch)}
 
