@@ -153,7 +153,9 @@ namespace {
 
 // Runs of the builds before the schema (tests/data/config_before_schema):
 // their config.json reads back and is written again byte for byte, so such a
-// run folder resumes and compares equal.
+// run folder resumes and compares equal. Those builds recorded no version:
+// the build's record ("version", "commit") is left out of the comparison, as
+// a resume leaves it out.
 TEST(SettingsSchema, AConfigJsonOfTheBuildsBeforeItIsRewrittenByteForByte) {
   const std::filesystem::path folder = std::filesystem::path(SERENE_TEST_DATA_DIR) / "config_before_schema";
   int files = 0;
@@ -173,7 +175,11 @@ TEST(SettingsSchema, AConfigJsonOfTheBuildsBeforeItIsRewrittenByteForByte) {
     stored.at("bd_lower").get_to(problem.bd_lower);
     stored.at("bd_upper").get_to(problem.bd_upper);
     stored.at("reward_areas").get_to(problem.reward_areas);
-    EXPECT_EQ(config_json(config, task, problem).dump(2) + "\n", text);
+    nlohmann::json written = config_json(config, task, problem);
+    EXPECT_TRUE(written.contains("version"));
+    written.erase("version");
+    written.erase("commit");
+    EXPECT_EQ(written.dump(2) + "\n", text);
     ++files;
   }
   EXPECT_EQ(files, 6);
