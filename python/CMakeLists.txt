@@ -55,10 +55,30 @@ if(SERENE_BUILD_TESTS)
   # through SERENE_BUILD_DIR; the examples run with a small budget.
   set(python_environment "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "SERENE_BUILD_DIR=${PROJECT_BINARY_DIR}"
                          "PYTHONDONTWRITEBYTECODE=1")
+  set(pytest_capture)
+  if(SERENE_SANITIZE)
+    # Under the sanitizer job (scripts/test-sanitize.sh) the interpreter is not
+    # instrumented: AddressSanitizer's runtime must be loaded before the
+    # module, and the C++ runtime with it, whose __cxa_throw it intercepts.
+    # CPython does not free all it allocates before it exits, so leaks are not
+    # looked for in these processes; the gtest suite runs the same C++ code
+    # with leak checks. pytest captures only Python's streams, so that a
+    # report on stderr reaches the test's output though the process aborts.
+    foreach(runtime libasan.so libstdc++.so)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime} OUTPUT_VARIABLE path
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND preloaded "${path}")
+    endforeach()
+    list(JOIN preloaded ":" preloaded)
+    list(APPEND python_environment "LD_PRELOAD=${preloaded}")
+    set(pytest_capture --capture=sys)
+  endif()
   add_test(NAME python.pytest
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${pytest_capture} ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${python_environment}")
-  # pip install . into a fresh venv, building in this tree (scripts/test-pip-install.sh).
+  set(python_tests python.pytest)
+  # pip install . into a fresh venv, building in this tree (scripts/test-pip-install.sh);
+  # not in the sanitizer job, whose module the venv's interpreter could not load.
   add_test(NAME python.pip_install COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-pip-install.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(python.pip_install PROPERTIES ENVIRONMENT "PYTHON=${Python_EXECUTABLE}")
   file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.py)
@@ -67,5 +87,10 @@ if(SERENE_BUILD_TESTS)
     add_test(NAME python.example.${example_name} COMMAND ${Python_EXECUTABLE} ${example})
     set_tests_properties(python.example.${example_name} PROPERTIES
                          ENVIRONMENT "${python_environment};SERENE_EXAMPLE_BUDGET=2000")
+    list(APPEND python_tests python.example.${example_name})
   endforeach()
+  if(SERENE_SANITIZE)
+    set_tests_properties(${python_tests} PROPERTIES LABELS sanitize
+                         ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
 endif()

@@ -1,7 +1,7 @@
 #include "python/src/array_seam.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "experiment/csv.hpp"
 
@@ -54,9 +54,11 @@ void check_bd_dims(std::size_t dims, const std::string& name) {
                           std::to_string(dims) + ")");
 }
 
+// std::copy_n, not memcpy, throughout: an empty array's or vector's data()
+// may be null, which memcpy must not be given even for 0 bytes.
 py::array_t<double> doubles_to_array(const double* values, std::vector<py::ssize_t> shape) {
   py::array_t<double> array(shape);
-  std::memcpy(array.mutable_data(), values, array.size() * sizeof(double));
+  std::copy_n(values, array.size(), array.mutable_data());
   return array;
 }
 
@@ -103,7 +105,7 @@ GenomeMatrix genomes_from_array(const py::handle& genomes, std::size_t genome_si
                           shape_text(genes) + ")");
   check_finite(genes, "genomes", genome_size);
   GenomeMatrix matrix(static_cast<std::size_t>(genes.shape(0)), genome_size);
-  std::memcpy(matrix.data(), genes.data(), genes.size() * sizeof(double));
+  std::copy_n(genes.data(), genes.size(), matrix.data());
   return matrix;
 }
 
@@ -165,8 +167,8 @@ Evaluations evaluations_from_arrays(const py::handle& bd, const py::handle& rewa
       throw py::value_error("reward must be in [0, 1], and 0 where area is -1 (row " + std::to_string(i) + " holds " +
                             format_exact(r) + " in area " + std::to_string(a) + ")");
   }
-  std::memcpy(outcomes.bd.data(), bds.data(), bds.size() * sizeof(double));
-  std::memcpy(outcomes.reward.data(), rewards.data(), rewards.size() * sizeof(double));
+  std::copy_n(bds.data(), bds.size(), outcomes.bd.data());
+  std::copy_n(rewards.data(), rewards.size(), outcomes.reward.data());
   return outcomes;
 }
 
