@@ -24,6 +24,11 @@ if(SERENE_SANITIZE)
   set(sanitize_flags -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
   add_compile_options(${sanitize_flags} -fno-omit-frame-pointer -g1)
   add_link_options(${sanitize_flags})
+  # -O1, as AddressSanitizer advises: the same checks, in about half -O2's
+  # compile time for the template-heavy code (the sanitizer job's build is
+  # most of CI's time), and no value changes without fast-math (the golden
+  # tests pass in this build).
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
 endif()
 
 set(SERENE_WITH_MUJOCO AUTO CACHE STRING "Build the ant-maze task: AUTO (if libmujoco-dev is found), ON or OFF")

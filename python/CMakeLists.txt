@@ -55,7 +55,7 @@ if(SERENE_BUILD_TESTS)
   # through SERENE_BUILD_DIR; the examples run with a small budget.
   set(python_environment "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" "SERENE_BUILD_DIR=${PROJECT_BINARY_DIR}"
                          "PYTHONDONTWRITEBYTECODE=1")
-  set(pytest_capture)
+  set(pytest_sanitizer_options)
   if(SERENE_SANITIZE)
     # Under the sanitizer job (scripts/test-sanitize.sh) the interpreter is not
     # instrumented: AddressSanitizer's runtime must be loaded before the
@@ -64,6 +64,8 @@ if(SERENE_BUILD_TESTS)
     # looked for in these processes; the gtest suite runs the same C++ code
     # with leak checks. pytest captures only Python's streams, so that a
     # report on stderr reaches the test's output though the process aborts.
+    # The GIL test's batch of 20 000 arm genomes takes 40 s there; the other
+    # tests evaluate through the same code.
     foreach(runtime libasan.so libstdc++.so)
       execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime} OUTPUT_VARIABLE path
                       OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -71,10 +73,10 @@ if(SERENE_BUILD_TESTS)
     endforeach()
     list(JOIN preloaded ":" preloaded)
     list(APPEND python_environment "LD_PRELOAD=${preloaded}")
-    set(pytest_capture --capture=sys)
+    set(pytest_sanitizer_options --capture=sys -k "not test_simulation_releases_the_gil")
   endif()
   add_test(NAME python.pytest
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${pytest_capture} ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${pytest_sanitizer_options} ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${python_environment}")
   set(python_tests python.pytest)
   # pip install . into a fresh venv, building in this tree (scripts/test-pip-install.sh);

@@ -10,6 +10,9 @@ if(NOT MPI_CXX_FOUND)
 endif()
 add_executable(serene_tests ${test_sources} support/golden_csv.cpp)
 target_include_directories(serene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The headers nearly every test includes, parsed once for the ~80 files
+# instead of in each (a third of a test file's compile time).
+target_precompile_headers(serene_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <filesystem> <string> <vector>)
 target_link_libraries(serene_tests PRIVATE serene_task_curling serene_task_hardmaze serene_task_redarm serene_experiment
   serene_campaign_lib GTest::gtest_main)
 target_compile_definitions(serene_tests PRIVATE
@@ -33,12 +36,16 @@ endif()
 include(GoogleTest)
 if(SERENE_SANITIZE)
   # The sanitizer job's subset (scripts/test-sanitize.sh), label "sanitize":
-  # every test but the slowest ant replay, whose code the others run too, the
-  # plots, which test Python scripts, and the runs under mpirun: Open MPI's
-  # plug-ins leak at exit from modules LeakSanitizer cannot name, so no
-  # suppression matches them (the normal suite runs those tests).
-  set(SERENE_SANITIZE_TESTS "*:-AntmazeGoldenSlow.*:CampaignPlot.*:SpreadRun.*:CampaignOverRanks.*" CACHE STRING
-      "GoogleTest filter of the tests a sanitizer build runs")
+  # every test but the slowest, whose code the others run too (the ant's long
+  # replay; CMA-ES descending Rosenbrock in 100 dimensions, 32 s under the
+  # sanitizers, where the sphere in 100 takes 5; NS against random search
+  # over whole runs, 17 s), the plots and the claims tables, which test
+  # Python scripts, and the runs under mpirun: Open MPI's plug-ins leak at
+  # exit from modules LeakSanitizer cannot name, so no suppression matches
+  # them (the normal suite runs all of these).
+  set(SERENE_SANITIZE_TESTS
+      "*:-AntmazeGoldenSlow.*:CmaEs.DescendsRosenbrockIn100Dimensions:NoveltySearch.ExploresTheArmBetterThanRandomSearch:CampaignPlot.*:PaperClaims.*:SpreadRun.*:CampaignOverRanks.*"
+      CACHE STRING "GoogleTest filter of the tests a sanitizer build runs")
   gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SERENE_SANITIZE_TESTS}"
                        PROPERTIES LABELS sanitize)
 else()
