@@ -57,8 +57,8 @@ RankWorld::RankWorld(int& argc, char**& argv) {
   if (is_root() && size_ > 1) {
     const std::string path = argc > 0 ? argv[0] : "serene";
     launcher_stop_line = path.substr(path.find_last_of('/') + 1) +
-                         ": error: stopped by the MPI launcher, most likely because another rank died; "
-                         "the files already written in --out stay valid\n";
+                         ": error: stopped by the MPI launcher, most likely because another rank died or its node "
+                         "could not be reached; the files already written in --out stay valid\n";
     std::signal(SIGTERM, explain_launcher_stop);
   }
 }

@@ -43,10 +43,15 @@ if(SERENE_SANITIZE)
   # Python scripts, and the runs under mpirun: Open MPI's plug-ins leak at
   # exit from modules LeakSanitizer cannot name, so no suppression matches
   # them (the normal suite runs all of these).
-  set(SERENE_SANITIZE_TESTS
-      "*:-AntmazeGoldenSlow.*:CmaEs.DescendsRosenbrockIn100Dimensions:NoveltySearch.ExploresTheArmBetterThanRandomSearch:CampaignPlot.*:PaperClaims.*:SpreadRun.*:CampaignOverRanks.*"
-      CACHE STRING "GoogleTest filter of the tests a sanitizer build runs")
-  gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SERENE_SANITIZE_TESTS}"
+  # The cache holds only a filter of one's own, so that a build tree follows
+  # this default when it changes.
+  set(SERENE_SANITIZE_TESTS "" CACHE STRING "GoogleTest filter of the tests a sanitizer build runs (empty: the default)")
+  set(sanitize_tests "${SERENE_SANITIZE_TESTS}")
+  if(NOT sanitize_tests)
+    set(sanitize_tests
+        "*:-AntmazeGoldenSlow.*:CmaEs.DescendsRosenbrockIn100Dimensions:NoveltySearch.ExploresTheArmBetterThanRandomSearch:CampaignPlot.*:PaperClaims.*:SpreadRun.*:CampaignOverRanks.*:OverTwoNodes.*")
+  endif()
+  gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${sanitize_tests}"
                        PROPERTIES LABELS sanitize)
 else()
   gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60)

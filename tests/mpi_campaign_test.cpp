@@ -13,6 +13,7 @@
 
 #include "support/folder_snapshot.hpp"
 #include "support/mpi_launch.hpp"
+#include "support/same_results.hpp"
 #include "support/task_binary_test.hpp"
 
 namespace serene {
@@ -47,11 +48,8 @@ class CampaignOverRanks : public serene::testing::TaskBinaryTest {
   Result run_script(const std::string& script) const {
     return run_command("bash " + write_file("stop.sh", script).string());
   }
-  // The results of two campaign folders: every CSV, every config.json, campaign.json.
   void expect_same_results(const std::string& name, const std::string& reference) const {
-    EXPECT_EQ(folder_contents(folder(name), ".csv"), folder_contents(folder(reference), ".csv"));
-    EXPECT_EQ(folder_contents(folder(name), "config.json"), folder_contents(folder(reference), "config.json"));
-    EXPECT_EQ(slurp(folder(name) / "campaign.json"), slurp(folder(reference) / "campaign.json"));
+    serene::testing::expect_same_campaign_folder(folder(name), folder(reference));
   }
 };
 
@@ -153,7 +151,8 @@ TEST_F(CampaignOverRanks, AStoppedCampaignIsFinishedOnAnyRankCount) {
   EXPECT_NE(killed.exit_code, 0);
   const auto lines = error_lines(killed.err, "serene_campaign");
   ASSERT_EQ(lines.size(), 1u) << killed.err;
-  EXPECT_NE(lines[0].find("by the MPI launcher because a rank died; run the same command again, on any number"),
+  EXPECT_NE(lines[0].find("by the MPI launcher because a rank died or its node could not be reached; run the same "
+                          "command again, on any number"),
             std::string::npos)
       << lines[0];
 

@@ -7,10 +7,10 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 
 #include "support/mpi_launch.hpp"
+#include "support/same_results.hpp"
 #include "support/task_binary_test.hpp"
 #include "support/thread_identity.hpp"
 #include "experiment/csv.hpp"
@@ -23,18 +23,6 @@ using serene::testing::Result;
 using serene::testing::slurp;
 namespace fs = std::filesystem;
 
-std::set<std::string> file_names(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
-  return names;
-}
-
-nlohmann::json json_without(const fs::path& file, std::initializer_list<const char*> keys) {
-  nlohmann::json value = nlohmann::json::parse(slurp(file));
-  for (const char* key : keys) value.erase(key);
-  return value;
-}
-
 class SpreadRun : public serene::testing::TaskBinaryTest {
  protected:
   SpreadRun() : TaskBinaryTest(SERENE_REDARM_BINARY, "serene_redarm") {}
@@ -44,8 +32,7 @@ class SpreadRun : public serene::testing::TaskBinaryTest {
   }
 
   // Runs `arguments` once in one process on 2 threads and once over 2 ranks
-  // of 1 thread, and expects the same run folder: every CSV byte for byte,
-  // summary.json but for its timings, config.json but for threads and ranks.
+  // of 1 thread, and expects the same run folder.
   void expect_same_run(const std::string& binary, const std::string& name, const std::string& arguments) const {
     SCOPED_TRACE(name + ": " + arguments);
     const fs::path single = dir_ / (name + "_single"), spread = dir_ / (name + "_spread");
@@ -53,16 +40,7 @@ class SpreadRun : public serene::testing::TaskBinaryTest {
     ASSERT_EQ(one.exit_code, 0) << one.err;
     const Result two = two_ranks(binary, arguments + " --threads 1 --out " + spread.string());
     ASSERT_EQ(two.exit_code, 0) << two.err;
-    ASSERT_EQ(file_names(single), file_names(spread));
-    for (const std::string& file : file_names(single)) {
-      if (fs::path(file).extension() == ".csv") {
-        EXPECT_EQ(slurp(single / file), slurp(spread / file)) << file;
-      }
-    }
-    const auto timings = {"wall_seconds", "evaluation_seconds", "evaluations_per_second"};
-    EXPECT_EQ(json_without(single / "summary.json", timings), json_without(spread / "summary.json", timings));
-    EXPECT_EQ(json_without(single / "config.json", {"threads", "ranks"}),
-              json_without(spread / "config.json", {"threads", "ranks"}));
+    serene::testing::expect_same_run_folder(spread, single);
     const auto config = nlohmann::json::parse(slurp(spread / "config.json"));
     EXPECT_EQ(config["ranks"], 2);
     EXPECT_EQ(config["threads"], 1);

@@ -42,13 +42,14 @@ extern "C" void stop_on_signal(int signal_number) {
 }
 
 // Over several ranks the launcher stops every rank with SIGTERM, whether the
-// user interrupted it or a rank died; rank 0 alone says so, in one line.
+// user interrupted it, a rank died or its node was cut off; rank 0 alone says
+// so, in one line.
 std::string stop_message(const serene::RankWorld& world) {
   if (!world.is_root()) return "";
   if (world.size() == 1) return "\n" + std::string(kProgram) + ": interrupted; run the same command again to resume\n";
   return "\n" + std::string(kProgram) +
-         ": stopped by an interrupt, or by the MPI launcher because a rank died; run the same command again, "
-         "on any number of ranks, to resume\n";
+         ": stopped by an interrupt, or by the MPI launcher because a rank died or its node could not be "
+         "reached; run the same command again, on any number of ranks, to resume\n";
 }
 
 std::string joined(const std::vector<std::string>& names, const char* separator = ",") {

@@ -24,19 +24,26 @@ inline std::vector<std::string> error_lines(const std::string& err, const std::s
 }
 
 // A bash script that starts `launch` in the background, waits until `ready`
-// is a non-empty file (60 s at most) and `settle` seconds more, then sends
-// `signal` (e.g. "KILL") to the launched process itself (rank < 0) or to
-// MPI rank `rank` (found by its Open MPI rank among the launcher's children),
-// and ends with the launcher's exit code.
+// is a non-empty file (60 s at most) and `settle` seconds more, then runs the
+// shell command `action` ($launcher is the launched process), and ends with
+// the launcher's exit code.
+inline std::string when_ready_script(const std::string& launch, const std::filesystem::path& ready,
+                                     const std::string& action, double settle = 0.0) {
+  return launch + " &\nlauncher=$!\nfor _ in $(seq 3000); do [ -s " + ready.string() +
+         " ] && break; sleep 0.02; done\nsleep " + std::to_string(settle) + "\n" + action + "\nwait $launcher\n";
+}
+
+// when_ready_script's action is to send `signal` (e.g. "KILL") to the
+// launched process itself (rank < 0) or to MPI rank `rank` (found by its Open
+// MPI rank among the launcher's children).
 inline std::string stop_when_ready_script(const std::string& launch, const std::filesystem::path& ready,
                                           const std::string& signal, int rank, double settle = 0.0) {
-  const std::string target =
-      rank < 0 ? "kill -" + signal + " $launcher\n"
+  const std::string action =
+      rank < 0 ? "kill -" + signal + " $launcher"
                : "for child in $(pgrep -P $launcher); do\n"
                  "  if tr '\\0' '\\n' < /proc/$child/environ | grep -qx OMPI_COMM_WORLD_RANK=" +
-                     std::to_string(rank) + "; then kill -" + signal + " $child; fi\ndone\n";
-  return launch + " &\nlauncher=$!\nfor _ in $(seq 3000); do [ -s " + ready.string() +
-         " ] && break; sleep 0.02; done\nsleep " + std::to_string(settle) + "\n" + target + "wait $launcher\n";
+                     std::to_string(rank) + "; then kill -" + signal + " $child; fi\ndone";
+  return when_ready_script(launch, ready, action, settle);
 }
 
 }  // namespace serene::testing
