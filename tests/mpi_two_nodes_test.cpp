@@ -44,9 +44,9 @@ class OverTwoNodes : public serene::testing::TaskBinaryTest {
 
   // Starts `command` over the two nodes, cuts the link once `ready` exists,
   // and expects one error line from `program` within kCutEndsWithin seconds
-  // and, then, no process left on node B.
+  // and, then, no process left on node B before the folder is used again.
   void expect_cut_stops(const std::string& command, const fs::path& ready, const std::string& program,
-                        const std::string& reason) const {
+                        const std::string& reason, bool node_b_ends_alone = true) const {
     const std::string script = serene::testing::when_ready_script(nodes_->two_ranks(command, 120), ready,
                                                                   nodes_->cut_link());
     const auto start = std::chrono::steady_clock::now();
@@ -58,7 +58,12 @@ class OverTwoNodes : public serene::testing::TaskBinaryTest {
     ASSERT_EQ(lines.size(), 1u) << cut.err;
     EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
     EXPECT_LE(lines[0].size(), 240u);
-    EXPECT_TRUE(nodes_->idle_within(30)) << "node B still runs a rank 30 s after the launch ended";
+    if (node_b_ends_alone) {
+      EXPECT_TRUE(nodes_->idle_within(30)) << "node B still runs 30 s after the launch ended";
+    } else if (!nodes_->idle_within(30)) {
+      // A campaign's rank cut off may stay blocked there (docs/cli.md, "Across nodes").
+      nodes_->stop_node_b();
+    }
   }
 
   std::unique_ptr<serene::testing::TwoNodes> nodes_;
@@ -111,10 +116,12 @@ TEST_F(OverTwoNodes, ACutLinkStopsACampaignThatOneProcessFinishesToTheSameFiles)
   // alone (its runs need no messages) until the launcher stops it.
   expect_cut_stops(campaign + " --threads 1 --out " + (dir_ / "c").string(), dir_ / "c" / "redarm" / "ns" / "seed_1" / "checkpoint.bin", "serene_campaign",
                    "by the MPI launcher because a rank died or its node could not be reached; run the same command "
-                   "again, on any number of ranks, to resume");
+                   "again, on any number of ranks, to resume",
+                   false);
+  // The runs the campaign had started may go on to their end without it, so
+  // what is left to do varies; the files must not.
   const Result finished = run_command(campaign + " --threads 2 --out " + (dir_ / "c").string());
   ASSERT_EQ(finished.exit_code, 0) << finished.err;
-  EXPECT_LT(occurrences(finished.out, "complete, skipped"), 4u) << "the cut campaign left no run to do: " << finished.out;
   serene::testing::expect_same_campaign_folder(dir_ / "c", dir_ / "reference");
 }
 

@@ -81,6 +81,9 @@ class TwoNodes {
                  ")\" ] && exit 0; sleep 0.1; done; exit 1");
   }
 
+  // Kills what still runs on node B, as one would on a cut-off node.
+  void stop_node_b() const { shell("ip netns pids " + b_ + " | xargs -r kill -KILL; true"); }
+
  private:
   static std::string configure(const std::string& node, const std::string& veth, int host) {
     return "ip -n " + node + " link set " + veth + " name serene0\nip -n " + node + " addr add 10.77.0." +
