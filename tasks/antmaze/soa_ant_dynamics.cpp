@@ -336,26 +336,22 @@ void tree_factor(const AntTree& tree, std::array<T, kDofs * kDofs>& a) {
   for (int k = kDofs - 1; k >= 0; --k) {
     T* row_k = &a[k * kDofs];
     const DofPath& up = tree.above[k];
-    const int hinges = up.hinge_count, torso = up.torso;
     const T inverse_pivot = 1 / row_k[k];
-    for_count(hinges, [&](int p) {
+    for (int p = 0; p < up.hinge_count; ++p) {
       const int i = up.hinges[p];
       T* row_i = &a[i * kDofs];
       const T ratio = row_k[i] * inverse_pivot;
       row_i[i] -= ratio * row_k[i];
-      for_count(hinges - 1 - p, [&](int r) {
-        const int q = up.hinges[p + 1 + r];
-        row_i[q] -= ratio * row_k[q];
-      });
-      for_torso(torso, [&](int j) { row_i[j] -= ratio * row_k[j]; });
+      for (int q = p + 1; q < up.hinge_count; ++q) row_i[up.hinges[q]] -= ratio * row_k[up.hinges[q]];
+      for_torso(up.torso, [&](int j) { row_i[j] -= ratio * row_k[j]; });
       row_k[i] = ratio;
-    });
-    for_count_down(torso, [&](int i) {
+    }
+    for (int i = up.torso - 1; i >= 0; --i) {
       T* row_i = &a[i * kDofs];
       const T ratio = row_k[i] * inverse_pivot;
-      for_count(i + 1, [&](int j) { row_i[j] -= ratio * row_k[j]; });
+      for (int j = 0; j <= i; ++j) row_i[j] -= ratio * row_k[j];
       row_k[i] = ratio;
-    });
+    }
   }
 }
 

@@ -30,24 +30,14 @@ struct DofPath {
   int torso = 0;
 };
 
-// f(0), f(1), ..., f(n - 1) in that order; down: f(n - 1), ..., f(0).
-template <class F>
-inline void for_count(int n, const F& f) {
-  for (int k = 0; k < n; ++k) f(k);
-}
-template <class F>
-inline void for_count_down(int n, const F& f) {
-  for (int k = n - 1; k >= 0; --k) f(k);
-}
-
 // f(j) for the torso dofs j = 0 .. torso - 1 of a path, and for its hinge dofs, deepest first.
 template <class F>
 inline void for_torso(int torso, const F& f) {
-  for_count(torso, f);
+  for (int j = 0; j < torso; ++j) f(j);
 }
 template <class F>
 inline void for_hinges(const DofPath& path, const F& f) {
-  for_count(path.hinge_count, [&](int p) { f(path.hinges[p]); });
+  for (int p = 0; p < path.hinge_count; ++p) f(path.hinges[p]);
 }
 
 // What the tree tells of itself once.

@@ -143,21 +143,20 @@ class AntNewton {
       const double* j = rows_[r].jacobian;
       const DofPath& path = *rows_[r].dofs;
       const double w = rows_[r].weight, wjar = w * s_.jar[r];
-      const int hinges = path.hinge_count, torso = path.torso;
-      for_count(hinges, [&](int p) {
+      for (int p = 0; p < path.hinge_count; ++p) {
         const int a = path.hinges[p];
         Lanes* h = &hessian[a * kDofs];
         const double wa = w * j[a];
         gradient_[a] += wjar * j[a];
-        for_count(hinges - p, [&](int q) { h[path.hinges[p + q]][l] += wa * j[path.hinges[p + q]]; });
-        for_torso(torso, [&](int b) { h[b][l] += wa * j[b]; });
-      });
-      for_count(torso, [&](int a) {
+        for (int q = p; q < path.hinge_count; ++q) h[path.hinges[q]][l] += wa * j[path.hinges[q]];
+        for_torso(path.torso, [&](int b) { h[b][l] += wa * j[b]; });
+      }
+      for (int a = 0; a < path.torso; ++a) {
         Lanes* h = &hessian[a * kDofs];
         const double wa = w * j[a];
         gradient_[a] += wjar * j[a];
-        for_count(a + 1, [&](int b) { h[b][l] += wa * j[b]; });
-      });
+        for (int b = 0; b <= a; ++b) h[b][l] += wa * j[b];
+      }
     }
     for (int k = 0; k < kDofs; ++k) gradient_lanes[k][l] = gradient_[k];
   }
