@@ -9,7 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   libmujoco-dev
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin iproute2
   python3-matplotlib python3-numpy python3-scipy
   pybind11-dev python3-dev python3-pytest
   python3-venv python3-pip python3-setuptools python3-wheel
