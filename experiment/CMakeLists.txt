@@ -15,10 +15,12 @@ add_library(serene_experiment STATIC
   output_dir.cpp
   progress.cpp
   replay.cpp
+  resume.cpp
   run_config.cpp
   run_files.cpp
   run_metrics.cpp
   run_results.cpp
+  run_session.cpp
   settings_differences.cpp
   task_binary.cpp
   task_file_option.cpp

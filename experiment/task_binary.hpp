@@ -1,7 +1,8 @@
 #pragma once
 // The command line every task binary shares: experiment mode (--algo ...
-// --out DIR) and replay mode (--eval GENOMES.csv --out RESULTS.csv). A task
-// binary only gives its TaskBinding; the algorithms are the registry's.
+// --out DIR, run_session.hpp; --resume DIR, resume.hpp) and replay mode
+// (--eval GENOMES.csv --out RESULTS.csv). A task binary only gives its
+// TaskBinding; the algorithms are the registry's.
 #include <string>
 #include <vector>
 
