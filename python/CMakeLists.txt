@@ -12,7 +12,7 @@ pybind11_add_module(serene_python_core
 set_target_properties(serene_python_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/serene)
-target_link_libraries(serene_python_core PRIVATE serene_campaign_lib)
+target_link_libraries(serene_python_core PRIVATE serene_task_registry)
 if(mujoco_FOUND)
   target_compile_definitions(serene_python_core PRIVATE SERENE_WITH_ANTMAZE)
 endif()
@@ -35,7 +35,7 @@ function(serene_position_independent target)
     endif()
   endforeach()
 endfunction()
-serene_position_independent(serene_campaign_lib)
+serene_position_independent(serene_task_registry)
 
 # The package's files and its assets (links to the shipped maze and ant models in
 # the source tree, copied as files: serene/_assets.py).

@@ -6,3 +6,13 @@ foreach(dir IN LISTS task_dirs)
     add_subdirectory("${dir}")
   endif()
 endforeach()
+
+# Every task binding built here, by name (task_registry.*): serene_campaign's
+# grid and the Python module reach the tasks through it.
+add_library(serene_task_registry STATIC task_registry.cpp)
+get_property(task_bindings GLOBAL PROPERTY SERENE_TASK_BINDINGS)
+target_link_libraries(serene_task_registry PUBLIC serene_experiment PRIVATE ${task_bindings})
+if(mujoco_FOUND)
+  target_compile_definitions(serene_task_registry PRIVATE SERENE_WITH_ANTMAZE)
+endif()
+serene_install(serene_task_registry)

@@ -14,7 +14,7 @@ target_include_directories(serene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # instead of in each (a third of a test file's compile time).
 target_precompile_headers(serene_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <filesystem> <string> <vector>)
 target_link_libraries(serene_tests PRIVATE serene_task_curling serene_task_hardmaze serene_task_redarm serene_experiment
-  serene_campaign_lib GTest::gtest_main)
+  serene_task_registry serene_campaign_lib GTest::gtest_main)
 target_compile_definitions(serene_tests PRIVATE
   SERENE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SERENE_REDARM_BINARY="$<TARGET_FILE:serene_redarm>"

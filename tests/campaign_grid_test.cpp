@@ -11,7 +11,7 @@
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/run_folder.hpp"
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 #include "apps/campaign/worker_share.hpp"
 
 namespace serene {

@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 #include "experiment/csv.hpp"
 #include "experiment/genome_file.hpp"
 #include "experiment/replay.hpp"

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 #include "experiment/run_config.hpp"
 
 namespace serene {

@@ -11,7 +11,7 @@
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/serene_settings.hpp"
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 #include "experiment/run_config.hpp"
 
 namespace serene {

@@ -12,7 +12,7 @@
 #include "apps/campaign/campaign_folder.hpp"
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/run_folder.hpp"
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 #include "apps/campaign/worker_share.hpp"
 #include "experiment/error_line.hpp"
 

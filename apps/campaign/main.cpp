@@ -18,7 +18,7 @@
 #include "apps/campaign/campaign_runner.hpp"
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/campaign_tally.hpp"
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 #include "experiment/command_line.hpp"
 #include "experiment/error_line.hpp"
 #include "experiment/rank_world.hpp"

@@ -9,7 +9,7 @@
 #include <mutex>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 #include "experiment/progress.hpp"
 #include "experiment/run_config.hpp"
 #include "experiment/run_files.hpp"

@@ -3,7 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace serene {
 

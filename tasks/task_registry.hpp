@@ -1,6 +1,6 @@
 #pragma once
-// The tasks this build of serene_campaign can run (the ant maze only with
-// MuJoCo) and a fresh binding of each.
+// The tasks this build can run (the ant maze only with MuJoCo) and a fresh
+// binding of each, for serene_campaign and the Python module.
 #include <string>
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "apps/campaign/task_registry.hpp"
+#include "tasks/task_registry.hpp"
 
 #include <stdexcept>
 
