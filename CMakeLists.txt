@@ -108,13 +108,14 @@ if(NOT SERENE_BUILD_PYTHON STREQUAL "OFF")
 endif()
 
 add_subdirectory(engine)
+add_subdirectory(cli)
 add_subdirectory(algorithms)
 add_subdirectory(experiment)
 add_subdirectory(tasks)
 add_subdirectory(apps/campaign)
 
 # The headers, as the source tree lays them out.
-install(DIRECTORY engine algorithms experiment tasks apps DESTINATION ${SERENE_INSTALL_INCLUDEDIR}
+install(DIRECTORY engine cli algorithms experiment tasks apps DESTINATION ${SERENE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp")
 # find_package(serene): the targets, and the packages their link interfaces name.
 include(CMakePackageConfigHelpers)

@@ -24,5 +24,5 @@ endif()
 
 # The Curling agreement study (docs/tasks/curling.md, "Agreement on what the experiment sees"): SoA against Box2D.
 add_executable(curling_agreement curling_agreement.cpp)
-target_link_libraries(curling_agreement PRIVATE serene_task_curling serene_algorithms)
+target_link_libraries(curling_agreement PRIVATE serene_task_curling serene_algorithms serene_cli)
 target_compile_definitions(curling_agreement PRIVATE SERENE_CURLING_GOLDEN="${PROJECT_SOURCE_DIR}/tests/data/curling_golden.csv")

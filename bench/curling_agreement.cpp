@@ -17,8 +17,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "algorithms/bindings/named_option.hpp"
 #include "algorithms/genome_ops.hpp"
+#include "cli/named_option.hpp"
 #include "engine/random.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
 #include "tasks/curling/outcome_statistics.hpp"

@@ -3,10 +3,8 @@ add_library(serene_experiment STATIC
   atomic_file.cpp
   batch_split.cpp
   checkpoint_file.cpp
-  command_line.cpp
   content_hash.cpp
   csv.cpp
-  error_line.cpp
   evaluation_journal.cpp
   exclusive_lock.cpp
   genome_file.cpp
@@ -39,7 +37,7 @@ add_custom_target(serene_build_commit
   COMMENT "Recording the git commit of the build")
 target_sources(serene_experiment PRIVATE ${build_commit_file})
 add_dependencies(serene_experiment serene_build_commit)
-target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(serene_experiment PUBLIC serene_algorithm_bindings serene_cli serene_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 # One run over several MPI ranks (SERENE_WITH_MPI); without MPI the world is
 # always this process alone.
 if(MPI_CXX_FOUND)

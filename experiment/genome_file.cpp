@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "experiment/error_line.hpp"
+#include "cli/error_line.hpp"
 
 namespace serene {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "experiment/command_line.hpp"
+#include "cli/command_line.hpp"
 #include "experiment/settings_differences.hpp"
 #include "experiment/usage_error.hpp"
 

@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "algorithms/bindings/named_option.hpp"
 #include "algorithms/bindings/settings_schema.hpp"
-#include "algorithms/bindings/whole_number.hpp"
+#include "cli/named_option.hpp"
+#include "cli/whole_number.hpp"
 #include "experiment/version.hpp"
 
 namespace serene {

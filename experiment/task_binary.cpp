@@ -3,9 +3,9 @@
 #include <iostream>
 #include <optional>
 
-#include "experiment/command_line.hpp"
+#include "cli/command_line.hpp"
+#include "cli/error_line.hpp"
 #include "experiment/csv.hpp"
-#include "experiment/error_line.hpp"
 #include "experiment/output_dir.hpp"
 #include "experiment/replay.hpp"
 #include "experiment/resume.hpp"

@@ -11,8 +11,8 @@
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/run_folder.hpp"
-#include "tasks/task_registry.hpp"
 #include "apps/campaign/worker_share.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace serene {
 namespace {

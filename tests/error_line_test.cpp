@@ -3,7 +3,7 @@
 // never splits or cuts it, and the unexpected arguments in their order.
 #include <gtest/gtest.h>
 
-#include "experiment/error_line.hpp"
+#include "cli/error_line.hpp"
 #include "support/task_binary_test.hpp"
 
 namespace serene {

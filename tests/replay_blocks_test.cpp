@@ -10,12 +10,12 @@
 #include <random>
 #include <sstream>
 
-#include "tasks/task_registry.hpp"
 #include "experiment/csv.hpp"
 #include "experiment/genome_file.hpp"
 #include "experiment/replay.hpp"
 #include "support/task_binary_test.hpp"
 #include "support/toy_task.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace serene {
 namespace {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "tasks/task_registry.hpp"
 #include "experiment/run_config.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace serene {
 namespace {

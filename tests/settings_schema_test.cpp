@@ -11,8 +11,8 @@
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/serene_settings.hpp"
-#include "tasks/task_registry.hpp"
 #include "experiment/run_config.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace serene {
 namespace {

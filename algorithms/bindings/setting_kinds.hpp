@@ -7,9 +7,9 @@
 #include <string>
 #include <utility>
 
-#include "algorithms/bindings/named_option.hpp"
 #include "algorithms/bindings/setting.hpp"
-#include "algorithms/bindings/whole_number.hpp"
+#include "cli/named_option.hpp"
+#include "cli/whole_number.hpp"
 #include "engine/plugin_settings.hpp"
 
 namespace serene {

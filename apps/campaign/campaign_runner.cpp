@@ -12,9 +12,9 @@
 #include "apps/campaign/campaign_folder.hpp"
 #include "apps/campaign/run_command.hpp"
 #include "apps/campaign/run_folder.hpp"
-#include "tasks/task_registry.hpp"
 #include "apps/campaign/worker_share.hpp"
-#include "experiment/error_line.hpp"
+#include "cli/error_line.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace serene {
 

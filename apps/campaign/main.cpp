@@ -12,18 +12,18 @@
 #include <optional>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "algorithms/bindings/whole_number.hpp"
 #include "apps/campaign/campaign_folder.hpp"
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/campaign_runner.hpp"
-#include "apps/campaign/run_command.hpp"
 #include "apps/campaign/campaign_tally.hpp"
-#include "tasks/task_registry.hpp"
-#include "experiment/command_line.hpp"
-#include "experiment/error_line.hpp"
+#include "apps/campaign/run_command.hpp"
+#include "cli/command_line.hpp"
+#include "cli/error_line.hpp"
+#include "cli/whole_number.hpp"
 #include "experiment/rank_world.hpp"
 #include "experiment/run_config.hpp"
 #include "experiment/version.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace {
 

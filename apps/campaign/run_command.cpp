@@ -1,6 +1,6 @@
 #include "apps/campaign/run_command.hpp"
 
-#include "experiment/command_line.hpp"
+#include "cli/command_line.hpp"
 
 namespace serene {
 

@@ -1,6 +1,6 @@
 #include "python/src/keyword_settings.hpp"
 
-#include "experiment/command_line.hpp"
+#include "cli/command_line.hpp"
 
 namespace serene {
 

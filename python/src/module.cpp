@@ -9,16 +9,16 @@
 #include <mutex>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "tasks/task_registry.hpp"
 #include "experiment/progress.hpp"
 #include "experiment/run_config.hpp"
 #include "experiment/run_files.hpp"
 #include "experiment/version.hpp"
 #include "python/src/array_seam.hpp"
 #include "python/src/ask_tell_run.hpp"
-#include "python/src/keyword_settings.hpp"
 #include "python/src/kept_run.hpp"
+#include "python/src/keyword_settings.hpp"
 #include "python/src/settings_reference.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace serene {
 

@@ -1,4 +1,4 @@
-#include "experiment/command_line.hpp"
+#include "cli/command_line.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "experiment/error_line.hpp"
+#include "cli/error_line.hpp"
 
 #include <vector>
 
