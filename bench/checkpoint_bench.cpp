@@ -10,7 +10,7 @@
 #include <string>
 
 #include "engine/random.hpp"
-#include "experiment/checkpoint_file.hpp"
+#include "experiment/checkpoint/checkpoint_file.hpp"
 
 namespace serene {
 namespace {

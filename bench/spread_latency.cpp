@@ -2,7 +2,7 @@
 // (built with MPI only). Launch it like a task binary, under mpirun; rank 0
 // times `--batches` batches of `--batch` random genomes, either spread over
 // every rank or evaluated by rank 0 alone, and prints one line. It measures
-// what kMinSpreadSeconds (experiment/batch_split.hpp) is chosen from;
+// what kMinSpreadSeconds (experiment/mpi/batch_split.hpp) is chosen from;
 // scripts/bench-spread.sh runs the whole grid (bench/README.md, "MPI: batch latency of the spread").
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "bench/random_genomes.hpp"
-#include "experiment/rank_world.hpp"
+#include "experiment/mpi/rank_world.hpp"
 #include "tasks/hardmaze/hardmaze_evaluator.hpp"
 #include "tasks/redarm/redarm_evaluator.hpp"
 #ifdef SERENE_BENCH_ANTMAZE

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/task_binary.hpp"
+#include "experiment/run/task_binary.hpp"
 
 namespace serene {
 

@@ -4,7 +4,7 @@
 // non-finite), never crash or hang, and write no results when they stop.
 #include <gtest/gtest.h>
 
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 #include "support/fuzz_binary_test.hpp"
 #include "tasks/antmaze/ant_model.hpp"
 

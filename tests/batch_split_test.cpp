@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "experiment/batch_split.hpp"
+#include "experiment/mpi/batch_split.hpp"
 
 namespace serene {
 namespace {

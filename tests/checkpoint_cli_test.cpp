@@ -16,7 +16,7 @@
 #include "support/child_process.hpp"
 #include "support/folder_snapshot.hpp"
 #include "support/task_binary_test.hpp"
-#include "experiment/checkpoint_file.hpp"
+#include "experiment/checkpoint/checkpoint_file.hpp"
 
 namespace serene {
 namespace {

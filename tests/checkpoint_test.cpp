@@ -9,8 +9,8 @@
 #include "algorithms/evaluation_budget.hpp"
 #include "algorithms/novelty_search.hpp"
 #include "support/toy_task.hpp"
-#include "experiment/checkpoint_file.hpp"
-#include "experiment/journal_evaluator.hpp"
+#include "experiment/checkpoint/checkpoint_file.hpp"
+#include "experiment/checkpoint/journal_evaluator.hpp"
 
 namespace serene {
 namespace {

@@ -8,7 +8,7 @@
 #include <functional>
 #include <limits>
 
-#include "experiment/checkpoint_file.hpp"
+#include "experiment/checkpoint/checkpoint_file.hpp"
 #include "support/folder_snapshot.hpp"
 #include "support/fuzz_binary_test.hpp"
 

@@ -4,7 +4,7 @@
 // when they stop.
 #include <gtest/gtest.h>
 
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 #include "support/fuzz_binary_test.hpp"
 
 namespace serene {

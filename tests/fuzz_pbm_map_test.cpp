@@ -4,7 +4,7 @@
 // crash or hang, and write no results when refused.
 #include <gtest/gtest.h>
 
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 #include "support/fuzz_binary_test.hpp"
 #include "tasks/hardmaze/maze_map.hpp"
 

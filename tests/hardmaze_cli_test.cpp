@@ -7,7 +7,7 @@
 
 #include "support/golden_csv.hpp"
 #include "support/task_binary_test.hpp"
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 
 namespace serene {
 namespace {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/json_fields.hpp"
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 #include "support/folder_snapshot.hpp"
 #include "support/golden_csv.hpp"
 #include "support/task_binary_test.hpp"

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "experiment/metrics_log.hpp"
+#include "experiment/metrics/metrics_log.hpp"
 
 namespace serene {
 namespace {

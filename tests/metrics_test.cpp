@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "experiment/run_metrics.hpp"
+#include "experiment/metrics/run_metrics.hpp"
 
 namespace serene {
 namespace {

@@ -13,7 +13,7 @@
 #include "support/same_results.hpp"
 #include "support/task_binary_test.hpp"
 #include "support/thread_identity.hpp"
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 
 namespace serene {
 namespace {

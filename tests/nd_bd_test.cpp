@@ -16,9 +16,9 @@
 #include "engine/bd_columns.hpp"
 #include "engine/bd_grid.hpp"
 #include "engine/random.hpp"
-#include "experiment/checkpoint_file.hpp"
-#include "experiment/run_files.hpp"
-#include "experiment/run_metrics.hpp"
+#include "experiment/checkpoint/checkpoint_file.hpp"
+#include "experiment/metrics/run_metrics.hpp"
+#include "experiment/output/run_files.hpp"
 #include "support/hypercube_task.hpp"
 #include "support/metered_budget.hpp"
 

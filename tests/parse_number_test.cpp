@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 
 namespace serene {
 namespace {

@@ -10,9 +10,9 @@
 #include <random>
 #include <sstream>
 
-#include "experiment/csv.hpp"
-#include "experiment/genome_file.hpp"
-#include "experiment/replay.hpp"
+#include "experiment/files/csv.hpp"
+#include "experiment/files/genome_file.hpp"
+#include "experiment/run/replay.hpp"
 #include "support/task_binary_test.hpp"
 #include "support/toy_task.hpp"
 #include "tasks/task_registry.hpp"

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/reward_area_fields.hpp"
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 #include "support/golden_csv.hpp"
 #include "support/task_binary_test.hpp"
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "experiment/run_config.hpp"
+#include "experiment/run/run_config.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace serene {

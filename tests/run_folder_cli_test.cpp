@@ -15,8 +15,8 @@
 #include "support/child_process.hpp"
 #include "support/folder_snapshot.hpp"
 #include "support/task_binary_test.hpp"
-#include "experiment/atomic_file.hpp"
-#include "experiment/output_dir.hpp"
+#include "experiment/files/atomic_file.hpp"
+#include "experiment/output/output_dir.hpp"
 
 namespace serene {
 namespace {

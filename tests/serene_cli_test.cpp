@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 
 namespace serene {
 namespace {

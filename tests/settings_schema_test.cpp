@@ -11,7 +11,7 @@
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/serene_settings.hpp"
-#include "experiment/run_config.hpp"
+#include "experiment/run/run_config.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace serene {

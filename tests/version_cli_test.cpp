@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "experiment/version.hpp"
+#include "experiment/run/version.hpp"
 #include "support/task_binary_test.hpp"
 
 namespace serene {

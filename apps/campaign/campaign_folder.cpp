@@ -4,7 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "experiment/atomic_file.hpp"
+#include "experiment/files/atomic_file.hpp"
 
 namespace serene {
 

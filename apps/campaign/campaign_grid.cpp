@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "experiment/settings_differences.hpp"
+#include "experiment/run/settings_differences.hpp"
 
 namespace serene {
 

@@ -7,7 +7,7 @@
 // rank 0 alone holds it, for every rank: it decides for the campaign and ends last.
 #include <string>
 
-#include "experiment/exclusive_lock.hpp"
+#include "experiment/files/exclusive_lock.hpp"
 
 namespace serene {
 

@@ -20,9 +20,9 @@
 #include "cli/command_line.hpp"
 #include "cli/error_line.hpp"
 #include "cli/whole_number.hpp"
-#include "experiment/rank_world.hpp"
-#include "experiment/run_config.hpp"
-#include "experiment/version.hpp"
+#include "experiment/mpi/rank_world.hpp"
+#include "experiment/run/run_config.hpp"
+#include "experiment/run/version.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 
 #include "apps/campaign/campaign_grid.hpp"
 #include "apps/campaign/run_folder.hpp"
-#include "experiment/task_binary.hpp"
+#include "experiment/run/task_binary.hpp"
 
 namespace serene {
 

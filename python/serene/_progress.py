@@ -1,4 +1,4 @@
-"""Algorithm.run(progress=...): the task binaries' progress line (experiment/progress.hpp),
+"""Algorithm.run(progress=...): the task binaries' progress line (experiment/metrics/progress.hpp),
 drawn on Python's sys.stderr, so that a notebook shows it too."""
 import numbers
 import sys
@@ -11,7 +11,7 @@ DEFAULT_EVERY_SECONDS = 10.0
 
 
 class ProgressLine:
-    """The task binaries' progress line (experiment/progress.hpp) on Python's stderr."""
+    """The task binaries' progress line (experiment/metrics/progress.hpp) on Python's stderr."""
 
     def __init__(self, label: str, every_seconds: float):
         self._stderr = sys.stderr

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 
 namespace serene {
 

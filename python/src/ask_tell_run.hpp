@@ -9,7 +9,7 @@
 // Destroying the run while the algorithm waits ends its thread: the pending
 // evaluation throws, Algorithm::run unwinds, the thread is joined.
 //
-// Every batch told is journaled (experiment/journal_evaluator.hpp), as a
+// Every batch told is journaled (experiment/checkpoint/journal_evaluator.hpp), as a
 // checkpointed run of a task binary journals it: the journal is the run's
 // whole state, which a checkpoint saves and resume() replays.
 //
@@ -27,8 +27,8 @@
 #include <thread>
 
 #include "algorithms/algorithm.hpp"
-#include "experiment/journal_evaluator.hpp"
-#include "experiment/metrics_log.hpp"
+#include "experiment/checkpoint/journal_evaluator.hpp"
+#include "experiment/metrics/metrics_log.hpp"
 
 namespace serene {
 

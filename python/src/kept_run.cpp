@@ -3,13 +3,13 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "experiment/atomic_file.hpp"
-#include "experiment/checkpoint_file.hpp"
-#include "experiment/output_dir.hpp"
-#include "experiment/run_config.hpp"
-#include "experiment/run_files.hpp"
-#include "experiment/run_results.hpp"
-#include "experiment/settings_differences.hpp"
+#include "experiment/checkpoint/checkpoint_file.hpp"
+#include "experiment/files/atomic_file.hpp"
+#include "experiment/output/output_dir.hpp"
+#include "experiment/output/run_files.hpp"
+#include "experiment/output/run_results.hpp"
+#include "experiment/run/run_config.hpp"
+#include "experiment/run/settings_differences.hpp"
 
 namespace serene {
 

@@ -9,10 +9,10 @@
 #include <mutex>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
-#include "experiment/progress.hpp"
-#include "experiment/run_config.hpp"
-#include "experiment/run_files.hpp"
-#include "experiment/version.hpp"
+#include "experiment/metrics/progress.hpp"
+#include "experiment/output/run_files.hpp"
+#include "experiment/run/run_config.hpp"
+#include "experiment/run/version.hpp"
 #include "python/src/array_seam.hpp"
 #include "python/src/ask_tell_run.hpp"
 #include "python/src/kept_run.hpp"

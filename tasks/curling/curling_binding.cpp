@@ -1,6 +1,6 @@
 #include "tasks/curling/curling_binding.hpp"
 
-#include "experiment/task_file_option.hpp"
+#include "experiment/task/task_file_option.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
 
 namespace serene {

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "experiment/content_hash.hpp"
-#include "experiment/task_file_option.hpp"
+#include "experiment/files/content_hash.hpp"
+#include "experiment/task/task_file_option.hpp"
 #include "tasks/hardmaze/hardmaze_evaluator.hpp"
 #include "tasks/hardmaze/hardmaze_task.hpp"
 #include "tasks/hardmaze/maze_map_file.hpp"

@@ -1,6 +1,6 @@
 #include "tasks/redarm/redarm_binding.hpp"
 
-#include "experiment/task_file_option.hpp"
+#include "experiment/task/task_file_option.hpp"
 #include "tasks/redarm/redarm_evaluator.hpp"
 
 namespace serene {

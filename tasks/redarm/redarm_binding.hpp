@@ -1,6 +1,6 @@
 #pragma once
 // The arm as a task of the shared command line (serene_redarm, serene_campaign).
-#include "experiment/task_binding.hpp"
+#include "experiment/task/task_binding.hpp"
 
 namespace serene {
 

@@ -3,7 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiment/csv.hpp"
+#include "experiment/files/csv.hpp"
 
 namespace serene::testing {
 

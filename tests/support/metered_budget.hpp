@@ -1,7 +1,7 @@
 #pragma once
 // A budget observed by the run's metrics log, as the task binaries run one.
 #include "algorithms/evaluation_budget.hpp"
-#include "experiment/metrics_log.hpp"
+#include "experiment/metrics/metrics_log.hpp"
 
 namespace serene::testing {
 
