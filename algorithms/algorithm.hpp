@@ -12,8 +12,9 @@
 
 namespace serene {
 
-// The settings of docs/spec.md §4 that several algorithms share; each algorithm's
-// own settings go to its constructor.
+// The settings of docs/spec.md §4 that several algorithms share, passed as
+// `shared` (beside a plug-in's `own`); each algorithm's own settings go to its
+// constructor.
 struct AlgorithmSettings {
   std::uint64_t seed = 0;
   int population = 100;          // M
@@ -25,9 +26,9 @@ struct AlgorithmSettings {
 
 // The defaults with a given seed.
 inline AlgorithmSettings settings_with_seed(std::uint64_t seed) {
-  AlgorithmSettings settings;
-  settings.seed = seed;
-  return settings;
+  AlgorithmSettings shared;
+  shared.seed = seed;
+  return shared;
 }
 
 struct NamedArchive {

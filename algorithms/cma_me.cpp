@@ -7,12 +7,12 @@
 
 namespace serene {
 
-CmaMe::CmaMe(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, const CmaMeSettings& cma_me,
+CmaMe::CmaMe(const AlgorithmSettings& shared, const MapElitesSettings& map_elites, const CmaMeSettings& cma_me,
              std::size_t genome_size)
     : map_elites_(map_elites),
       cma_me_(cma_me),
       genome_size_(genome_size),
-      random_(settings.seed),
+      random_(shared.seed),
       batch_(genome_size),
       no_elites_(genome_size) {
   if (map_elites.initial < 1) throw std::invalid_argument("CMA-ME needs at least 1 initial genome");

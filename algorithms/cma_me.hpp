@@ -20,7 +20,7 @@ namespace serene {
 class CmaMe : public Algorithm {
  public:
   // Of `map_elites`, only `initial` (the grid's seeding) applies.
-  CmaMe(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, const CmaMeSettings& cma_me,
+  CmaMe(const AlgorithmSettings& shared, const MapElitesSettings& map_elites, const CmaMeSettings& cma_me,
         std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;

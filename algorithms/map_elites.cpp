@@ -16,11 +16,11 @@ void seed_grid(GridArchive& grid, int count, Random& random, PolicySet& batch, E
   grid.insert(batch);
 }
 
-MapElites::MapElites(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, std::size_t genome_size)
-    : settings_(settings),
+MapElites::MapElites(const AlgorithmSettings& shared, const MapElitesSettings& map_elites, std::size_t genome_size)
+    : shared_(shared),
       map_elites_(map_elites),
       genome_size_(genome_size),
-      random_(settings.seed),
+      random_(shared.seed),
       batch_(genome_size),
       no_elites_(genome_size) {
   if (map_elites.initial < 1 || map_elites.batch < 1)
@@ -36,7 +36,7 @@ void MapElites::run(EvaluationBudget& budget) {
     const std::size_t count = std::min<long>(map_elites_.batch, budget.remaining());
     batch_.genomes.resize(count, genome_size_);
     for (std::size_t c = 0; c < count; ++c)
-      mutate_genome(random_, grid_->random_elite(random_), batch_.genomes.row(c), genome_size_, settings_.sigma);
+      mutate_genome(random_, grid_->random_elite(random_), batch_.genomes.row(c), genome_size_, shared_.sigma);
     budget.evaluate(batch_);
     grid_->insert(batch_);
   }

@@ -13,7 +13,7 @@ namespace serene {
 
 class MapElites : public Algorithm {
  public:
-  MapElites(const AlgorithmSettings& settings, const MapElitesSettings& map_elites, std::size_t genome_size);
+  MapElites(const AlgorithmSettings& shared, const MapElitesSettings& map_elites, std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;
   // "elite_archive": the grid's elites in cell order, at every moment of the
@@ -27,7 +27,7 @@ class MapElites : public Algorithm {
   const GridArchive& grid() const;
 
  private:
-  AlgorithmSettings settings_;
+  AlgorithmSettings shared_;
   MapElitesSettings map_elites_;
   std::size_t genome_size_;
   Random random_;

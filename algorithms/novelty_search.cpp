@@ -9,14 +9,14 @@
 
 namespace serene {
 
-NoveltySearch::NoveltySearch(const AlgorithmSettings& settings, std::size_t genome_size)
-    : settings_(settings),
-      random_(settings.seed),
+NoveltySearch::NoveltySearch(const AlgorithmSettings& shared, std::size_t genome_size)
+    : shared_(shared),
+      random_(shared.seed),
       population_(genome_size),
       offspring_(genome_size),
       parents_(genome_size),
       archive_(genome_size) {
-  if (settings.population < 1 || settings.offspring_per_parent < 1 || settings.archive_additions < 0)
+  if (shared.population < 1 || shared.offspring_per_parent < 1 || shared.archive_additions < 0)
     throw std::invalid_argument("novelty search needs population >= 1, offspring >= 1, archive additions >= 0");
 }
 
@@ -26,7 +26,7 @@ void NoveltySearch::run(EvaluationBudget& budget) {
 }
 
 void NoveltySearch::initialize(EvaluationBudget& budget) {
-  const std::size_t count = std::min<long>(settings_.population, budget.remaining());
+  const std::size_t count = std::min<long>(shared_.population, budget.remaining());
   const std::size_t genes = population_.genome_size();
   population_.genomes.resize(count, genes);
   for (std::size_t i = 0; i < count; ++i) sample_genome(random_, population_.genomes.row(i), genes);
@@ -38,21 +38,21 @@ void NoveltySearch::step(EvaluationBudget& budget) {
   const std::size_t genes = population_.genome_size();
   const std::size_t parents = population_.size();
   const std::size_t count =
-      std::min<long>(static_cast<long>(parents) * settings_.offspring_per_parent, budget.remaining());
+      std::min<long>(static_cast<long>(parents) * shared_.offspring_per_parent, budget.remaining());
   if (count == 0) return;
-  mutate_parents(random_, population_.genomes, settings_.offspring_per_parent, count, settings_.sigma,
+  mutate_parents(random_, population_.genomes, shared_.offspring_per_parent, count, shared_.sigma,
                  offspring_.genomes);
   budget.evaluate(offspring_);
 
   const std::size_t candidates = parents + count;
   gather_reference_bds(reference_bds_);
   const std::size_t dims = population_.bd_dims();
-  const NoveltyIndex index(reference_bds_.data(), reference_bds_.size() / dims, dims, settings_.novelty_k);
+  const NoveltyIndex index(reference_bds_.data(), reference_bds_.size() / dims, dims, shared_.novelty_k);
   std::vector<double> novelty(candidates);
   for (std::size_t j = 0; j < candidates; ++j) novelty[j] = index.of_member(j);
 
   const std::vector<std::size_t> survivors =
-      select_survivors(novelty, std::min<std::size_t>(settings_.population, candidates));
+      select_survivors(novelty, std::min<std::size_t>(shared_.population, candidates));
   PolicySet next(genes);
   population_novelty_.clear();
   for (const std::size_t j : survivors) {
@@ -60,7 +60,7 @@ void NoveltySearch::step(EvaluationBudget& budget) {
     population_novelty_.push_back(novelty[j]);
   }
 
-  const std::size_t additions = std::min<std::size_t>(settings_.archive_additions, count);
+  const std::size_t additions = std::min<std::size_t>(shared_.archive_additions, count);
   for (std::size_t pick : random_.choose(count, additions)) archive_.append(offspring_, pick);
   parents_ = std::move(population_);
   population_ = std::move(next);

@@ -9,7 +9,7 @@ namespace serene {
 
 class NoveltySearch : public Algorithm {
  public:
-  NoveltySearch(const AlgorithmSettings& settings, std::size_t genome_size);
+  NoveltySearch(const AlgorithmSettings& shared, std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;
   std::vector<NamedArchive> archives() const override { return {{"novelty_archive", &archive_}}; }
@@ -45,7 +45,7 @@ class NoveltySearch : public Algorithm {
   virtual std::vector<std::size_t> select_survivors(const std::vector<double>& novelty, std::size_t count) const;
 
  private:
-  AlgorithmSettings settings_;
+  AlgorithmSettings shared_;
   Random random_;
   PolicySet population_;
   PolicySet offspring_;

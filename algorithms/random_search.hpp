@@ -9,14 +9,14 @@ namespace serene {
 
 class RandomSearch : public Algorithm {
  public:
-  RandomSearch(const AlgorithmSettings& settings, std::size_t genome_size);
+  RandomSearch(const AlgorithmSettings& shared, std::size_t genome_size);
 
   void run(EvaluationBudget& budget) override;
   std::vector<NamedArchive> archives() const override { return {{"novelty_archive", &archive_}}; }
   const PolicySet& archive() const { return archive_; }
 
  private:
-  AlgorithmSettings settings_;
+  AlgorithmSettings shared_;
   Random random_;
   PolicySet batch_;
   PolicySet archive_;

@@ -15,16 +15,16 @@ namespace serene {
 
 namespace {
 
-EmitterSettings emitter_settings(const AlgorithmSettings& settings, const SereneSettings& serene,
+EmitterSettings emitter_settings(const AlgorithmSettings& shared, const SereneSettings& serene,
                                  std::size_t genome_size) {
   EmitterSettings result;
   result.population = serene.emitter_population;
-  result.offspring_per_member = settings.offspring_per_parent;
+  result.offspring_per_member = shared.offspring_per_parent;
   result.bootstrap_generations = serene.bootstrap_generations;
   result.stagnation_window = serene.stagnation_window > 0
                                  ? serene.stagnation_window
                                  : stagnation_window(genome_size, serene.emitter_population);
-  result.novelty_samples = settings.archive_additions;
+  result.novelty_samples = shared.archive_additions;
   result.improvement_baseline = serene.improvement_baseline;
   result.sigma_scale = serene.emitter_sigma_scale;
   return result;
@@ -34,11 +34,11 @@ EmitterSettings emitter_settings(const AlgorithmSettings& settings, const Serene
 
 std::vector<std::string> serene_phase_names() { return {"exploration", "bootstrap", "emitter"}; }
 
-Serene::Serene(const AlgorithmSettings& settings, const SereneSettings& serene, std::size_t genome_size)
-    : settings_(settings),
+Serene::Serene(const AlgorithmSettings& shared, const SereneSettings& serene, std::size_t genome_size)
+    : shared_(shared),
       serene_(serene),
-      emitter_settings_(emitter_settings(settings, serene, genome_size)),
-      ns_(settings, genome_size),
+      emitter_settings_(emitter_settings(shared, serene, genome_size)),
+      ns_(shared, genome_size),
       reward_archive_(genome_size) {
   if (serene.chunk < 3) throw std::invalid_argument("SERENE needs a chunk of at least 3 evaluations");
   if (serene.emitter_population < 1) throw std::invalid_argument("SERENE needs an emitter population of at least 1");
@@ -103,7 +103,7 @@ long Serene::bootstrap(EvaluationBudget& budget, long share) {
   std::vector<double> novelty(candidates_.size());
   if (!candidates_.empty()) {
     const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), reward_archive_.bd_dims(),
-                                settings_.novelty_k);
+                                shared_.novelty_k);
     for (std::size_t c = 0; c < candidates_.size(); ++c) novelty[c] = rewarded.of_member(candidates_[c].row);
   }
   std::vector<std::size_t> order(candidates_.size());
@@ -146,7 +146,7 @@ long Serene::run_emitters(EvaluationBudget& budget, long share) {
   // the released code: one KD-tree for the whole step.
   ns_.gather_reference_bds(reference_bds_);
   const std::size_t dims = ns_.population().bd_dims();
-  const NoveltyIndex reference(reference_bds_.data(), reference_bds_.size() / dims, dims, settings_.novelty_k);
+  const NoveltyIndex reference(reference_bds_.data(), reference_bds_.size() / dims, dims, shared_.novelty_k);
   const std::size_t reward_offset = reference_bds_.size() / dims - reward_archive_.size();
   const bool drop_nearest = serene_.novelty_exclusion == NoveltyExclusion::nearest;
   const std::function<double(const double*)> novelty = [&](const double* bd) {
@@ -208,7 +208,7 @@ std::size_t Serene::pick_emitter() {
   // ancestor w.r.t. the reward archive as it is now, improvement); one of
   // it, uniformly.
   const NoveltyIndex rewarded(reward_archive_.outcomes.bd.data(), reward_archive_.size(), reward_archive_.bd_dims(),
-                                settings_.novelty_k);
+                                shared_.novelty_k);
   std::vector<std::size_t> buffered;
   std::vector<std::array<double, 2>> points;
   for (std::size_t e = 0; e < emitters_.size(); ++e)

@@ -30,7 +30,7 @@ struct PhaseRecord {
 
 class Serene : public Algorithm {
  public:
-  Serene(const AlgorithmSettings& settings, const SereneSettings& serene, std::size_t genome_size);
+  Serene(const AlgorithmSettings& shared, const SereneSettings& serene, std::size_t genome_size);
   // NS keeps a pointer to the reward archive.
   Serene(const Serene&) = delete;
   Serene& operator=(const Serene&) = delete;
@@ -72,7 +72,7 @@ class Serene : public Algorithm {
   void collect_rewarded(const PolicySet& evaluated, const std::vector<const PolicySet*>& generation);
   void finish_emitter(std::size_t index);
 
-  AlgorithmSettings settings_;
+  AlgorithmSettings shared_;
   SereneSettings serene_;
   EmitterSettings emitter_settings_;
   NoveltySearch ns_;

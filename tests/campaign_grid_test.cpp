@@ -174,7 +174,7 @@ TEST(RunCommand, EachFolderStateGetsTheConfigurationThatCompletesIt) {
   const CampaignRun fresh = campaign_run(run, "D", RunFolderState::absent, resources, {"--sigma", "0.1"}, task);
   EXPECT_EQ(fresh.config.algorithm, "ns");
   EXPECT_EQ(fresh.config.budget, 3000);
-  EXPECT_EQ(fresh.config.search.seed, 4u);
+  EXPECT_EQ(fresh.config.shared.seed, 4u);
   EXPECT_EQ(fresh.config.out, "D");
   EXPECT_EQ(fresh.config.threads, 2);
   EXPECT_TRUE(fresh.config.quiet);

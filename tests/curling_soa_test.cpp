@@ -293,7 +293,7 @@ TEST(CurlingSoa, BitIdenticalOnOneAndTwoThreadsAndAnywhereInTheBatch) {
 // A settled table leaves the evaluator's batch, controller included. Each
 // genome run alone, its controller called on every step, must end where the
 // evaluator put it; the sample has tables settling mid-episode while the rest
-// of their slice moves on.
+// of their tile moves on.
 TEST(CurlingSoa, SettledTablesLeaveTheBatchWithTheSameResults) {
   const GenomeMatrix genomes = random_genomes(40, 11);
   CurlingSettings settings;

@@ -61,7 +61,7 @@ TEST(CurlingBox2dGolden, ObservationsStepByStep) {
 }
 
 TEST(CurlingBox2d, AReusedWorldGivesTheSameEpisodes) {
-  // Each slice reuses one world across its episodes and across batches: the
+  // Each tile reuses one world across its episodes and across batches: the
   // same genome must give the same ball wherever it falls in a batch.
   Random random(21);
   GenomeMatrix genomes(9, kNetwork.genome_size());

@@ -145,12 +145,12 @@ TEST(MapElites, ChildrenAreSigmaMutationsOfElites) {
   // No reward and sigma 1e-9: a child lands in its parent's cell (unless the
   // parent lies within about 1e-9 of a cell border) and, tying it, replaces it. So the grid keeps the initial genomes' cells, and every
   // elite stays within a few sigma of an initial genome.
-  AlgorithmSettings settings = settings_with_seed(3);
-  settings.sigma = 1e-9;
+  AlgorithmSettings shared = settings_with_seed(3);
+  shared.sigma = 1e-9;
   ToyTask toy(4, {{5, 5, 0.01}});
   RecordingTask task(toy);
   EvaluationBudget budget(task, 300);
-  MapElites me(settings, MapElitesSettings{}, 4);
+  MapElites me(shared, MapElitesSettings{}, 4);
   me.run(budget);
   const GridArchive& grid = me.grid();
   std::set<std::size_t> seeded_cells;

@@ -138,7 +138,7 @@ TEST(SettingsSchema, AValueOutOfRangeIsRefusedNamingItsFlag) {
   AlgorithmSettings shared;
   shared.novelty_k = 0;
   try {
-    check_search_settings(shared);
+    check_shared_settings(shared);
     FAIL() << "accepted --novelty-k 0";
   } catch (const std::invalid_argument& refused) {
     EXPECT_STREQ(refused.what(), "--novelty-k must be at least 1 (got 0)");

@@ -18,7 +18,7 @@ CampaignRun campaign_run(const RunSpec& run, const std::string& folder, RunFolde
   }
   config.algorithm = run.algorithm;
   config.budget = run.budget;
-  config.search.seed = run.seed;
+  config.shared.seed = run.seed;
   config.out = folder;
   config.overwrite = state == RunFolderState::partial;
   config.checkpoint_every = resources.checkpoint_every;
@@ -33,7 +33,7 @@ nlohmann::json check_run_flags(const TaskBinding& task, const std::vector<std::s
   try {
     parse_arguments(app, flags);
     check_run_config(config);
-    task.make_evaluator(TaskRuntime{1, config.episode_steps, config.search.seed, config.math}, config.own);
+    task.make_evaluator(TaskRuntime{1, config.episode_steps, config.shared.seed, config.math}, config.own);
     return describe_task_settings(task, config.own);
   } catch (const CLI::CallForHelp&) {
     throw std::invalid_argument("run flags after --: --help is not a run flag");

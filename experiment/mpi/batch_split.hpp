@@ -1,7 +1,8 @@
 #pragma once
 // How a batch is shared out over the ranks of a run: whether it is worth
 // sending at all (SpreadRule), and which consecutive rows each rank
-// evaluates (slice_rows). The outcomes do not depend on either: every
+// evaluates (slice_rows: a rank's slice, which its threads split again into
+// tiles, engine/parallel.hpp). The outcomes do not depend on either: every
 // genome is evaluated alone, so only the speed does.
 #include <cstddef>
 #include <vector>

@@ -28,8 +28,8 @@ namespace {
 const char* const kSearchFlags = "Search (not with --eval)";
 }  // namespace
 
-void add_search_options(CLI::App& app, AlgorithmSettings& search) {
-  add_setting_options(app, shared_settings_schema(), search);
+void add_shared_options(CLI::App& app, AlgorithmSettings& shared) {
+  add_setting_options(app, shared_settings_schema(), shared);
 }
 
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) {
@@ -45,7 +45,7 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
       ->transform(whole_number_in(1L))
       ->capture_default_str();
   (task.evaluator_uses_seed ? app : search)
-      .add_option("--seed", config.search.seed, "Seed of every random draw; one seed fixes a run")
+      .add_option("--seed", config.shared.seed, "Seed of every random draw; one seed fixes a run")
       ->transform(whole_number_in<std::uint64_t>(0))
       ->capture_default_str();
   app.add_option("--threads", config.threads,
@@ -76,7 +76,7 @@ void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task) 
   app.add_option("--resume", config.resume,
                  "Continue the run in this folder from its checkpoint, with its own settings "
                  "(--threads may change; other flags given must agree)");
-  add_search_options(search, config.search);
+  add_shared_options(search, config.shared);
   for (const AlgorithmBinding& binding : algorithm_bindings()) add_setting_options(search, binding.settings, config.own);
   add_setting_options(app, task.settings, config.own);
 }
@@ -88,7 +88,7 @@ std::vector<std::string> given_search_flags(const CLI::App& app) {
   return given;
 }
 
-void check_search_settings(const AlgorithmSettings& search) { check_settings(shared_settings_schema(), search); }
+void check_shared_settings(const AlgorithmSettings& shared) { check_settings(shared_settings_schema(), shared); }
 
 void check_run_config(const RunConfig& config) {
   const auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
@@ -102,14 +102,14 @@ void check_run_config(const RunConfig& config) {
   if (config.metrics_every <= 0) fail("--metrics-every must be positive");
   if (!(config.progress_every >= 0) || !std::isfinite(config.progress_every))
     fail("--progress-every must be a number of seconds >= 0");
-  check_search_settings(config.search);
+  check_shared_settings(config.shared);
   for (const AlgorithmBinding& binding : algorithm_bindings()) check_algorithm_settings(binding, config.own);
 }
 
-json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& search, const PluginSettings& own,
+json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& shared, const PluginSettings& own,
                              const ProblemInfo& problem) {
   json settings = json::object();
-  write_settings(shared_settings_schema(), search, settings);
+  write_settings(shared_settings_schema(), shared, settings);
   describe_algorithm_settings(find_algorithm(algorithm), own, problem, settings);
   return settings;
 }
@@ -125,12 +125,12 @@ json config_json(const RunConfig& config, const TaskBinding& task, const Problem
   json record = {{"task", task.name},
                  {"algorithm", config.algorithm},
                  {"budget", config.budget},
-                 {"seed", config.search.seed},
+                 {"seed", config.shared.seed},
                  {"threads", config.threads},
                  {"ranks", config.ranks},
                  {"episode_steps", config.episode_steps},
                  {"metrics_every", config.metrics_every},
-                 {"algorithm_settings", algorithm_settings_json(config.algorithm, config.search, config.own, problem)},
+                 {"algorithm_settings", algorithm_settings_json(config.algorithm, config.shared, config.own, problem)},
                  {"problem", problem_json(problem)},
                  {"task_settings", describe_task_settings(task, config.own)}};
   record_build(record);
@@ -199,13 +199,13 @@ void check_record_fields(const json& record, const TaskBinding& task) {
 void read_result_settings(const json& record, const TaskBinding& task, RunConfig& config) {
   record.at("algorithm").get_to(config.algorithm);
   record.at("budget").get_to(config.budget);
-  record.at("seed").get_to(config.search.seed);
+  record.at("seed").get_to(config.shared.seed);
   record.at("episode_steps").get_to(config.episode_steps);
   record.at("metrics_every").get_to(config.metrics_every);
   config.checkpoint_every = record.value("checkpoint_every", 0L);
   config.math = value_named(kMathModes, record.value("math", name_of(kMathModes, MathMode::exact)), "math");
   const json& algorithm_settings = record.at("algorithm_settings");
-  read_settings(shared_settings_schema(), algorithm_settings, config.search);
+  read_settings(shared_settings_schema(), algorithm_settings, config.shared);
   read_algorithm_settings(find_algorithm(config.algorithm), algorithm_settings, config.own);
   read_task_settings(task, record.at("task_settings"), config.own);
 }

@@ -33,7 +33,7 @@ struct RunConfig {
   long metrics_every = 1000;
   long checkpoint_every = 0;  // 0: no checkpoints
   std::string resume;         // the run folder to continue
-  AlgorithmSettings search = settings_with_seed(1);
+  AlgorithmSettings shared = settings_with_seed(1);  // the settings every algorithm shares
   PluginSettings own;  // the task's and every algorithm's own settings
 };
 
@@ -45,8 +45,8 @@ RunConfig default_run_config(const TaskBinding& task, const RankWorld& world);
 void add_run_options(CLI::App& app, RunConfig& config, const TaskBinding& task);
 
 // The flags of the settings every algorithm shares (--pop-size, --sigma, ...),
-// bound to `search`; the Python module takes them as keyword arguments.
-void add_search_options(CLI::App& app, AlgorithmSettings& search);
+// bound to `shared`; the Python module takes them as keyword arguments.
+void add_shared_options(CLI::App& app, AlgorithmSettings& shared);
 
 // The flags given on `app`'s command line that only a search reads (the
 // algorithm, budget, seed, metrics, checkpoints and every algorithm's own
@@ -55,14 +55,14 @@ void add_search_options(CLI::App& app, AlgorithmSettings& search);
 std::vector<std::string> given_search_flags(const CLI::App& app);
 
 // Throws std::invalid_argument naming the flag of the first bad setting.
-void check_search_settings(const AlgorithmSettings& search);
+void check_shared_settings(const AlgorithmSettings& shared);
 void check_run_config(const RunConfig& config);
 
 // config.json: the settings as resolved for the task's problem.
 nlohmann::json config_json(const RunConfig& config, const TaskBinding& task, const ProblemInfo& problem);
 // Its parts a Python run records too: "algorithm_settings", the shared
 // settings and the algorithm's own, and "problem".
-nlohmann::json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& search,
+nlohmann::json algorithm_settings_json(const std::string& algorithm, const AlgorithmSettings& shared,
                                        const PluginSettings& own, const ProblemInfo& problem);
 nlohmann::json problem_json(const ProblemInfo& problem);
 // What a result depends on: config.json without the thread and rank counts

@@ -60,7 +60,7 @@ int run_session(const RunConfig& config, const TaskBinding& task, BatchEvaluator
   const std::string program = "serene_" + task.name;
   std::unique_ptr<Algorithm> algorithm;
   try {
-    algorithm = find_algorithm(config.algorithm).make(config.search, config.own, simulator.problem().genome_size);
+    algorithm = find_algorithm(config.algorithm).make(config.shared, config.own, simulator.problem().genome_size);
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--algo: ") + error.what());
   }
@@ -143,7 +143,7 @@ int run_session(const RunConfig& config, const TaskBinding& task, BatchEvaluator
   const MetricsRow final_row = metrics.rows().back();
   summary["task"] = task.name;
   summary["algorithm"] = config.algorithm;
-  summary["seed"] = config.search.seed;
+  summary["seed"] = config.shared.seed;
   // Timing of this process; of a resumed run, the simulator time also counts
   // the journaled evaluations when they were first simulated, and the rate
   // counts only the evaluations simulated here.

@@ -88,7 +88,7 @@ int run_task(const TaskBinding& task, RunConfig config, const std::vector<std::s
     if (!config.eval.empty()) refuse_search_flags(app);
     as_usage_error([&] { check_run_config(config); });
     const std::unique_ptr<BatchEvaluator> evaluator = as_usage_error([&] {
-      const TaskRuntime runtime{config.threads, config.episode_steps, config.search.seed, config.math};
+      const TaskRuntime runtime{config.threads, config.episode_steps, config.shared.seed, config.math};
       return task.make_evaluator(runtime, config.own);
     });
     if (evaluator->problem().bd_dims() != task.bd_dims)

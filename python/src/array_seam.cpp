@@ -120,13 +120,13 @@ py::dict evaluations_to_arrays(const Evaluations& outcomes, const std::vector<st
   arrays["bd"] = doubles_to_array(outcomes.bd.data(), {n, static_cast<py::ssize_t>(outcomes.bd_dims)});
   arrays["reward"] = doubles_to_array(outcomes.reward.data(), {n});
   arrays["area"] = wholes_to_array(outcomes.area);
-  py::dict extra;
+  py::dict final_state;
   for (std::size_t c = 0; c < state_columns.size(); ++c) {
     py::array_t<double> column(n);
     for (py::ssize_t i = 0; i < n; ++i) column.mutable_data()[i] = outcomes.final_state[i * outcomes.state_columns + c];
-    extra[py::str(state_columns[c])] = column;
+    final_state[py::str(state_columns[c])] = column;
   }
-  arrays["extra"] = extra;
+  arrays["extra"] = final_state;  // Evaluations.extra, the Python name
   return arrays;
 }
 

@@ -29,7 +29,7 @@ GenomeMatrix genomes_from_array(const py::handle& genomes, std::size_t genome_si
 py::array_t<double> genomes_to_array(const GenomeMatrix& genomes);
 
 // Outcomes as arrays: "bd" [n, d], "reward" [n], "area" [n] (int64, -1 for
-// none) and, in "extra", each named final-state column [n].
+// none) and, in "extra" (Evaluations.extra), each named final-state column [n].
 py::dict evaluations_to_arrays(const Evaluations& outcomes, const std::vector<std::string>& state_columns);
 // Outcomes of `rows` genomes from Python arrays: bd [rows, d] and reward
 // [rows] finite, area [rows] whole numbers in -1..reward_areas-1.

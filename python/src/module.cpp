@@ -142,12 +142,12 @@ class PythonRun {
     AlgorithmSettings shared = settings_with_seed(seed);
     PluginSettings own;
     CLI::App app;
-    add_search_options(app, shared);
+    add_shared_options(app, shared);
     add_setting_options(app, binding.settings, own);
     std::vector<SettingInfo> accepted = infos_of(shared_settings_schema());
     for (const SettingInfo& info : infos_of(binding.settings)) accepted.push_back(info);
     parse_keywords(app, accepted, settings, algorithm);
-    check_search_settings(shared);
+    check_shared_settings(shared);
     check_algorithm_settings(binding, own);
     if (metrics_every < 1) throw py::value_error("metrics_every must be at least 1");
     nlohmann::json described = {{"seed", seed}, {"budget", budget}};
@@ -280,7 +280,7 @@ PYBIND11_MODULE(_core, module) {
              "Every algorithm's and built task's settings: flag, keyword, type, range or choices, default, help.");
   module.attr("default_budget") = RunConfig().budget;
   module.attr("default_metrics_every") = RunConfig().metrics_every;
-  module.attr("default_seed") = RunConfig().search.seed;
+  module.attr("default_seed") = RunConfig().shared.seed;
   module.attr("max_threads") = kMaxThreads;
   module.attr("version") = project_version();
   module.attr("commit") = build_commit();

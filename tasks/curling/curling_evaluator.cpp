@@ -10,15 +10,15 @@ namespace serene::curling {
 
 namespace {
 // Episodes a thread takes at a time. Box2D keeps one world per episode of a
-// slice; the SoA tables of a slice share one structure of arrays.
-constexpr std::size_t kBox2dSliceSize = 4;
-constexpr std::size_t kSoaSliceSize = 8;
+// tile; the SoA tables of a tile share one structure of arrays.
+constexpr std::size_t kBox2dTileSize = 4;
+constexpr std::size_t kSoaTileSize = 8;
 }  // namespace
 
-// A slice of Box2D worlds behind the SoA tables' interface.
-class Box2dSlice {
+// A tile of Box2D worlds behind the SoA tables' interface.
+class Box2dTile {
  public:
-  explicit Box2dSlice(std::size_t count) {
+  explicit Box2dTile(std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) tables_.push_back(std::make_unique<Box2dTable>());
   }
   std::size_t size() const { return tables_.size(); }
@@ -39,11 +39,11 @@ const NamedValues<Backend> kBackends = {{"soa", Backend::soa}, {"box2d", Backend
 CurlingEvaluator::CurlingEvaluator(const CurlingSettings& settings)
     : backend_(settings.backend),
       reward_areas_(settings.reward_areas),
-      soa_(kNetwork, {"curling", settings.episode_steps, settings.threads, kSoaSliceSize, BatchHome::per_tile, settings.math},
+      soa_(kNetwork, {"curling", settings.episode_steps, settings.threads, kSoaTileSize, BatchHome::per_tile, settings.math},
            [](std::size_t count) { return std::make_unique<SoaTables>(count); }),
       box2d_(kNetwork,
-             {"curling", settings.episode_steps, settings.threads, kBox2dSliceSize, BatchHome::per_tile, settings.math},
-             [](std::size_t count) { return std::make_unique<Box2dSlice>(count); }),
+             {"curling", settings.episode_steps, settings.threads, kBox2dTileSize, BatchHome::per_tile, settings.math},
+             [](std::size_t count) { return std::make_unique<Box2dTile>(count); }),
       problem_(soa_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 
 CurlingEvaluator::~CurlingEvaluator() = default;

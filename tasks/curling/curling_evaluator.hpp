@@ -11,7 +11,7 @@
 
 namespace serene::curling {
 
-class Box2dSlice;
+class Box2dTile;
 class SoaTables;
 
 // soa: the hand-written physics (the default); box2d: the reference.
@@ -44,7 +44,7 @@ class CurlingEvaluator : public BatchEvaluator {
   // One runner per backend, only the chosen one used; each keeps its tables
   // from batch to batch.
   EpisodeRunner<SoaTables> soa_;
-  EpisodeRunner<Box2dSlice> box2d_;
+  EpisodeRunner<Box2dTile> box2d_;
   ProblemInfo problem_;
 };
 

@@ -9,7 +9,7 @@ namespace serene::hardmaze {
 
 namespace {
 // Robots a thread steps together for a whole episode.
-constexpr std::size_t kSliceSize = 8;
+constexpr std::size_t kTileSize = 8;
 }  // namespace
 
 HardmazeEvaluator::HardmazeEvaluator(std::shared_ptr<const MazeMap> map, const HardmazeTask& task,
@@ -17,7 +17,7 @@ HardmazeEvaluator::HardmazeEvaluator(std::shared_ptr<const MazeMap> map, const H
     : world_size_(static_cast<float>(task.world_size)),
       reward_areas_(task.reward_areas),
       runner_(task.network(),
-              {"hardmaze", settings.episode_steps, settings.threads, kSliceSize, BatchHome::per_tile, settings.math},
+              {"hardmaze", settings.episode_steps, settings.threads, kTileSize, BatchHome::per_tile, settings.math},
               [map = std::move(map), scene = MazeScene(task), math = settings.math](std::size_t count) {
                 return std::make_unique<MazeBatch>(*map, scene, count, math);
               }),

@@ -1,5 +1,5 @@
 #pragma once
-// Structure-of-arrays state of a slice of arms stepped in lockstep.
+// Structure-of-arrays state of a tile of arms stepped in lockstep.
 #include <cstddef>
 #include <vector>
 

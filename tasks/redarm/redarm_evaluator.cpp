@@ -9,8 +9,8 @@ namespace serene::redarm {
 
 namespace {
 // Arms a thread steps together: small enough to balance early stops across
-// threads, large enough to amortise the slice set-up.
-constexpr std::size_t kSliceSize = 8;
+// threads, large enough to amortise the tile set-up.
+constexpr std::size_t kTileSize = 8;
 }  // namespace
 
 const NamedValues<RewardMode> kRewardModes = {{"final", RewardMode::final}, {"stop", RewardMode::stop}};
@@ -18,7 +18,7 @@ const NamedValues<RewardMode> kRewardModes = {{"final", RewardMode::final}, {"st
 RedarmEvaluator::RedarmEvaluator(const RedarmSettings& settings)
     : reward_mode_(settings.reward_mode),
       reward_areas_(settings.reward_areas),
-      runner_(kNetwork, {"redarm", settings.episode_steps, settings.threads, kSliceSize, BatchHome::per_tile, settings.math},
+      runner_(kNetwork, {"redarm", settings.episode_steps, settings.threads, kTileSize, BatchHome::per_tile, settings.math},
               [math = settings.math](std::size_t count) { return std::make_unique<ArmBatch>(count, math); }),
       problem_(runner_.problem(kBdLower, kBdUpper, static_cast<int>(reward_areas_.size()))) {}
 
