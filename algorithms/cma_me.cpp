@@ -23,7 +23,7 @@ CmaMe::CmaMe(const AlgorithmSettings& settings, const MapElitesSettings& map_eli
 void CmaMe::run(EvaluationBudget& budget) {
   if (budget.problem().genome_size != genome_size_)
     throw std::invalid_argument("CMA-ME: the task's genome size differs from the algorithm's");
-  grid_.emplace(budget.problem());
+  grid_.emplace(budget.problem(), map_elites_);
   seed_grid(*grid_, map_elites_.initial, random_, batch_, budget);
   for (OptimizingEmitter& emitter : emitters_) emitter.start(grid_->random_elite(random_));
 

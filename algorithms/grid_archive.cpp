@@ -4,13 +4,13 @@
 
 namespace serene {
 
-GridArchive::GridArchive(const ProblemInfo& problem)
-    : grid_(problem),
+GridArchive::GridArchive(const ProblemInfo& problem, const MapElitesSettings& settings)
+    : grid_(make_archive_grid(problem, settings)),
       cells_(problem.genome_size),
-      occupied_(grid_.cell_count(), 0),
-      batch_best_(grid_.cell_count(), -1),
+      occupied_(grid_->cell_count(), 0),
+      batch_best_(grid_->cell_count(), -1),
       elites_(problem.genome_size) {
-  const std::size_t cells = grid_.cell_count();
+  const std::size_t cells = grid_->cell_count();
   cells_.genomes.resize(cells, problem.genome_size);
   cells_.outcomes.bd_dims = problem.bd_dims();
   cells_.outcomes.resize(cells, 0);
@@ -25,7 +25,7 @@ std::vector<Insertion> GridArchive::insert(const PolicySet& batch) {
   std::vector<std::size_t> cells(batch.size());
   std::vector<std::size_t> touched;  // cells the batch reaches, in batch order
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    const std::size_t cell = cells[i] = grid_.cell_of(batch.bd(i));
+    const std::size_t cell = cells[i] = grid_->cell_of(batch.bd(i));
     long& best = batch_best_[cell];
     if (best < 0) touched.push_back(cell);
     if (best < 0 || batch.outcomes.reward[i] >= batch.outcomes.reward[best]) best = static_cast<long>(i);

@@ -1,11 +1,12 @@
 #pragma once
-// MAP-Elites' archive: one elite per cell of the BdGrid (50 x 50 in 2-D) over the
-// task's BD bounds, kept as flat arrays (a PolicySet with a row per cell,
-// plus occupancy). Insertion is a batch operation.
+// MAP-Elites' archive: one elite per cell of an ArchiveGrid over the task's BD
+// bounds (the paper's 50 x 50 in 2-D by default), kept as flat arrays (a
+// PolicySet with a row per cell, plus occupancy). Insertion is a batch operation.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
-#include "engine/bd_grid.hpp"
+#include "algorithms/archive_grid.hpp"
 #include "algorithms/policy_set.hpp"
 #include "engine/random.hpp"
 
@@ -23,8 +24,9 @@ enum class Insertion : std::uint8_t {
 
 class GridArchive {
  public:
-  // Over BdGrid(problem): grid_cells_per_axis(bd_dims) cells along each axis.
-  explicit GridArchive(const ProblemInfo& problem);
+  // Over the grid `settings` ask for (by default grid_cells_per_axis(bd_dims)
+  // cells along each axis).
+  explicit GridArchive(const ProblemInfo& problem, const MapElitesSettings& settings = {});
 
   // Within the batch only the best policy of each cell (highest reward; the
   // later one on ties) competes with the incumbent, and replaces it if its
@@ -32,8 +34,8 @@ class GridArchive {
   std::vector<Insertion> insert(const PolicySet& batch);
 
   std::size_t size() const { return filled_.size(); }
-  std::size_t cell_count() const { return grid_.cell_count(); }
-  const BdGrid& grid() const { return grid_; }
+  std::size_t cell_count() const { return grid_->cell_count(); }
+  const ArchiveGrid& grid() const { return *grid_; }
   bool occupied(std::size_t cell) const { return occupied_[cell] != 0; }
   // Policy row `cell` is that cell's elite where occupied.
   const PolicySet& cells() const { return cells_; }
@@ -45,7 +47,7 @@ class GridArchive {
   const PolicySet& elites() const;
 
  private:
-  BdGrid grid_;
+  std::unique_ptr<const ArchiveGrid> grid_;
   PolicySet cells_;
   std::vector<std::uint8_t> occupied_;
   std::vector<std::size_t> filled_;       // occupied cells, in the order they were filled

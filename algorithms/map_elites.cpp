@@ -30,7 +30,7 @@ MapElites::MapElites(const AlgorithmSettings& settings, const MapElitesSettings&
 void MapElites::run(EvaluationBudget& budget) {
   if (budget.problem().genome_size != genome_size_)
     throw std::invalid_argument("MAP-Elites: the task's genome size differs from the algorithm's");
-  grid_.emplace(budget.problem());
+  grid_.emplace(budget.problem(), map_elites_);
   seed_grid(*grid_, map_elites_.initial, random_, batch_, budget);
   while (!budget.exhausted()) {
     const std::size_t count = std::min<long>(map_elites_.batch, budget.remaining());

@@ -1,7 +1,8 @@
 #pragma once
-// MAP-Elites (Mouret & Clune 2015; docs/spec.md §4): a 50 x 50 grid of elites over
-// the BD bounds, seeded with random genomes, then batches of children, each
-// a sigma-mutated copy of an elite drawn uniformly from the grid.
+// MAP-Elites (Mouret & Clune 2015; docs/spec.md §4): a grid of elites over the
+// BD bounds (the paper's 50 x 50; --cells, --grid cvt), seeded with random
+// genomes, then batches of children, each a sigma-mutated copy of an elite
+// drawn uniformly from the grid.
 #include <optional>
 
 #include "algorithms/algorithm.hpp"

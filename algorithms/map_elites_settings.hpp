@@ -1,11 +1,24 @@
 #pragma once
 // Parameters of MAP-Elites and CMA-ME (docs/spec.md §4, the paper's appendix); the
-// mutation sigma of ME is AlgorithmSettings::sigma, shared with NS.
+// mutation sigma of ME is AlgorithmSettings::sigma, shared with NS. Both
+// archive their elites in the same kind of grid.
 namespace serene {
+
+// How the archive divides the BD bounds into cells (archive_grid.hpp).
+enum class GridKind {
+  regular,  // the paper's: the same number of cells along every axis
+  cvt,      // a centroidal Voronoi tessellation (Vassiliades et al. 2018)
+};
+
+// The default number of CVT cells: as many as the paper's 50 x 50 grid.
+constexpr int kDefaultCentroids = 2500;
 
 struct MapElitesSettings {
   int initial = 100;  // random genomes that seed the grid (CMA-ME too)
   int batch = 100;    // children per batch
+  GridKind grid = GridKind::regular;
+  int cells = 0;      // regular: cells per axis; 0: from the BD's dimensions (50 in 2-D)
+  int centroids = kDefaultCentroids;  // cvt: its cells
 };
 
 // How an optimizing emitter ranks its samples for CMA-ES and when it restarts

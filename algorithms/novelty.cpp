@@ -1,32 +1,14 @@
 #include "algorithms/novelty.hpp"
 
-#include <nanoflann.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "algorithms/bd_tree.hpp"
+
 namespace serene {
 
 namespace {
-
-// nanoflann's view of the contiguous BD buffer. Dims is nanoflann's
-// compile-time dimension (2: the paper tasks, as fast as a fixed-size
-// tree goes) or -1 for one known at run time only.
-template <int Dims>
-struct BdBuffer {
-  const double* data;
-  std::size_t count;
-  std::size_t dims;
-  std::size_t kdtree_get_point_count() const { return count; }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
-    return data[(Dims > 0 ? static_cast<std::size_t>(Dims) : dims) * i + dim];
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
 
 // Same arithmetic as nanoflann's L2_Simple_Adaptor: 0 + d0*d0 + d1*d1 + ...
 double squared_distance(const double* a, const double* b, std::size_t dims) {
@@ -51,6 +33,11 @@ double brute_force(const double* bds, std::size_t count, std::size_t dims, const
   return used <= skip ? 0.0 : mean_distance(squared.data() + skip, used - skip);
 }
 
+std::unique_ptr<const BdTree> make_novelty_tree(const double* bds, std::size_t count, std::size_t dims) {
+  if (dims < 1) throw std::invalid_argument("novelty needs BDs of at least one dimension");
+  return make_bd_tree(bds, count, dims);
+}
+
 }  // namespace
 
 double mean_distance(const double* sorted_squared, std::size_t count) {
@@ -60,41 +47,8 @@ double mean_distance(const double* sorted_squared, std::size_t count) {
   return sum / static_cast<double>(count);
 }
 
-class NoveltyTree {
- public:
-  virtual ~NoveltyTree() = default;
-  // The `wanted` nearest, nearest first; returns how many were found.
-  virtual std::size_t nearest(const double* bd, std::size_t wanted, std::size_t* indices, double* squared) const = 0;
-};
-
-namespace {
-
-template <int Dims>
-struct KdTreeOf final : NoveltyTree {
-  using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, BdBuffer<Dims>>,
-                                                    BdBuffer<Dims>, Dims, std::size_t>;
-  BdBuffer<Dims> buffer;
-  Index index;
-  KdTreeOf(const double* bds, std::size_t count, std::size_t dims)
-      : buffer{bds, count, dims},
-        index(static_cast<int>(dims), buffer, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
-    index.buildIndex();
-  }
-  std::size_t nearest(const double* bd, std::size_t wanted, std::size_t* indices, double* squared) const override {
-    return index.knnSearch(bd, wanted, indices, squared);
-  }
-};
-
-std::unique_ptr<const NoveltyTree> make_tree(const double* bds, std::size_t count, std::size_t dims) {
-  if (dims < 1) throw std::invalid_argument("novelty needs BDs of at least one dimension");
-  if (dims == 2) return std::make_unique<KdTreeOf<2>>(bds, count, dims);
-  return std::make_unique<KdTreeOf<-1>>(bds, count, dims);
-}
-
-}  // namespace
-
 NoveltyIndex::NoveltyIndex(const double* bds, std::size_t count, std::size_t dims, int k)
-    : tree_(make_tree(bds, count, dims)), bds_(bds), count_(count), dims_(dims), k_(k) {
+    : tree_(make_novelty_tree(bds, count, dims)), bds_(bds), count_(count), dims_(dims), k_(k) {
   if (k < 1) throw std::invalid_argument("novelty needs k >= 1");
 }
 

@@ -12,11 +12,10 @@ namespace serene {
 
 constexpr int kNoveltyNeighbours = 15;
 
-// A KD-tree of a compile-time or a run-time dimension (novelty.cpp).
-class NoveltyTree;
+class BdTree;
 
-// KD-tree (nanoflann) over a contiguous N x dims BD buffer, which must
-// outlive it. A 2-D tree has its dimension fixed at compile time.
+// Over a contiguous N x dims BD buffer, which must outlive it, through a
+// KD-tree (bd_tree.hpp).
 class NoveltyIndex {
  public:
   NoveltyIndex(const double* bds, std::size_t count, std::size_t dims, int k = kNoveltyNeighbours);
@@ -37,7 +36,7 @@ class NoveltyIndex {
   double query(const double* bd, long exclude) const;
   static constexpr long kExcludeNone = -1;
   static constexpr long kDropNearest = -2;
-  std::unique_ptr<const NoveltyTree> tree_;
+  std::unique_ptr<const BdTree> tree_;
   const double* bds_ = nullptr;
   std::size_t count_;
   std::size_t dims_;

@@ -26,7 +26,11 @@ void MetricsLog::finish() {
 MetricsRow MetricsLog::row() const {
   MetricsRow result = metrics_.row();
   result.evals_phase = phases_.counts();
-  if (archives_of_) result.max_reward_archive = max_reward_per_area(archives_of_->archives(), reward_areas_);
+  if (archives_of_) {
+    const std::vector<NamedArchive> archives = archives_of_->archives();
+    result.max_reward_archive = max_reward_per_area(archives, reward_areas_);
+    result.qd_score = qd_score(metrics_.grid(), archives);
+  }
   return result;
 }
 

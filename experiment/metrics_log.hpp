@@ -4,7 +4,7 @@
 // `row_every` evaluations, so that rows of different runs line up whatever
 // their batch sizes.
 //
-// A row's archive max reward reads the algorithm's archives() as they are
+// A row's archive max reward and QD score read the algorithm's archives() as they are
 // when the row's evaluation is made: a row inside a batch sees them as the
 // algorithm left them before evaluating that batch (for NS, as of the last
 // completed generation). The final row is read after the run, from the
@@ -22,7 +22,7 @@ namespace serene {
 
 class MetricsLog : public BudgetObserver {
  public:
-  // Without an algorithm, the archive max reward stays 0.
+  // Without an algorithm, the archive max reward and the QD score stay 0.
   MetricsLog(const ProblemInfo& problem, long row_every = 1000, const Algorithm* archives_of = nullptr);
 
   void phases_declared(const std::vector<std::string>& names) override { phases_.phases_declared(names); }

@@ -26,7 +26,7 @@ std::string metrics_csv(const std::vector<MetricsRow>& rows, int reward_areas,
   out << "evaluations,coverage,coverage_exploration,uniformity";
   for (int a = 0; a < reward_areas; ++a) out << ",max_reward_area_" << a;
   for (int a = 0; a < reward_areas; ++a) out << ",max_reward_archive_area_" << a;
-  out << ",evals_exploration";
+  out << ",qd_score,evals_exploration";
   for (int a = 0; a < reward_areas; ++a) out << ",evals_area_" << a;
   for (const std::string& phase : phase_names) out << ",evals_phase_" << phase;
   out << '\n';
@@ -35,7 +35,7 @@ std::string metrics_csv(const std::vector<MetricsRow>& rows, int reward_areas,
         << ',' << format_exact(row.uniformity);
     for (double reward : row.max_reward) out << ',' << format_exact(reward);
     for (double reward : row.max_reward_archive) out << ',' << format_exact(reward);
-    out << ',' << row.evals_exploration;
+    out << ',' << format_exact(row.qd_score) << ',' << row.evals_exploration;
     for (long count : row.evals_area) out << ',' << count;
     for (long count : row.evals_phase) out << ',' << count;
     out << '\n';

@@ -11,7 +11,7 @@
 namespace serene {
 
 // evaluations,coverage,coverage_exploration,uniformity,max_reward_area_<i>...,
-// max_reward_archive_area_<i>...,evals_exploration,evals_area_<i>...
+// max_reward_archive_area_<i>...,qd_score,evals_exploration,evals_area_<i>...
 // and, for an algorithm with phases (SERENE), evals_phase_<name>... at the end.
 std::string metrics_csv(const std::vector<MetricsRow>& rows, int reward_areas,
                         const std::vector<std::string>& phase_names = {});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace serene {
 
@@ -41,6 +42,23 @@ std::vector<double> max_reward_per_area(const std::vector<NamedArchive>& archive
         best[outcomes.area[i]] = std::max(best[outcomes.area[i]], outcomes.reward[i]);
   }
   return best;
+}
+
+double qd_score(const BdGrid& grid, const std::vector<NamedArchive>& archives) {
+  // Only rewarded policies add to the score: they are few beside the archives,
+  // and sorting them by cell costs less than a pass over every cell.
+  std::vector<std::pair<std::size_t, double>> rewarded;  // (cell, reward)
+  for (const NamedArchive& archive : archives) {
+    const Evaluations& outcomes = archive.policies->outcomes;
+    for (std::size_t i = 0; i < archive.policies->size(); ++i)
+      if (outcomes.area[i] >= 0 && outcomes.reward[i] > 0)
+        rewarded.emplace_back(grid.cell_of(outcomes.bd_of(i)), outcomes.reward[i]);
+  }
+  std::sort(rewarded.begin(), rewarded.end());
+  double score = 0.0;  // each cell's best, the last of its run, summed in cell order
+  for (std::size_t i = 0; i < rewarded.size(); ++i)
+    if (i + 1 == rewarded.size() || rewarded[i + 1].first != rewarded[i].first) score += rewarded[i].second;
+  return score;
 }
 
 RunMetrics::RunMetrics(const ProblemInfo& problem)

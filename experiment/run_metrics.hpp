@@ -18,6 +18,7 @@ struct MetricsRow {
   double uniformity = 0.0;
   std::vector<double> max_reward;          // per area, running max (0 until rewarded)
   std::vector<double> max_reward_archive;  // per area, over the archives at that moment
+  double qd_score = 0.0;                   // over the archives at that moment
   long evals_exploration = 0;      // evaluations that earned no reward
   std::vector<long> evals_area;    // evaluations rewarded in each area
   std::vector<long> evals_phase;   // per phase of the algorithm, if it has phases
@@ -33,6 +34,10 @@ std::vector<long> cell_counts(const BdGrid& grid, const PolicySet& policies);
 // Per area, the highest reward of a policy rewarded in it (area >= 0 and
 // reward > 0) in any of the archives; 0 for an area none is rewarded in.
 std::vector<double> max_reward_per_area(const std::vector<NamedArchive>& archives, int reward_areas);
+// The QD score: the sum over the grid's cells of the highest reward of a
+// policy of the archives whose BD falls in the cell (0 for a cell with none
+// rewarded), whatever the area. A policy in two archives counts once.
+double qd_score(const BdGrid& grid, const std::vector<NamedArchive>& archives);
 
 class RunMetrics {
  public:

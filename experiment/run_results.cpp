@@ -32,6 +32,7 @@ json results_summary(const MetricsLog& metrics, const Algorithm& algorithm, json
                   {"uniformity", row.uniformity},
                   {"max_reward_per_area", row.max_reward},
                   {"max_reward_archive_per_area", row.max_reward_archive},
+                  {"qd_score", row.qd_score},
                   {"evals_exploration", row.evals_exploration},
                   {"evals_per_area", row.evals_area}};
   if (!metrics.phase_names().empty()) {

@@ -139,7 +139,12 @@ int experiment(const RunConfig& config, const TaskBinding& task, BatchEvaluator&
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--algo: ") + error.what());
   }
-  const json record = config_json(config, task, simulator.problem());
+  json record;
+  try {  // resolving the settings for the task checks them against its problem (the grid's size)
+    record = config_json(config, task, simulator.problem());
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
   const fs::path dir(config.out);
   std::optional<ExclusiveLock> folder_lock;  // held until the run's last file is written
   if (resumed) {

@@ -44,7 +44,7 @@ TEST_F(RedarmBinary, RunWritesEveryOutputFile) {
   EXPECT_EQ(csv_header(metrics),
             "evaluations,coverage,coverage_exploration,uniformity,max_reward_area_0,max_reward_area_1,"
             "max_reward_area_2,max_reward_archive_area_0,max_reward_archive_area_1,max_reward_archive_area_2,"
-            "evals_exploration,evals_area_0,evals_area_1,evals_area_2");
+            "qd_score,evals_exploration,evals_area_0,evals_area_1,evals_area_2");
   // A row at least every 1000 evaluations, ending on the budget.
   std::vector<long> evaluations;
   std::istringstream lines(metrics.substr(metrics.find('\n') + 1));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "algorithms/policy_set.hpp"
 #include "experiment/run_metrics.hpp"
 
 namespace serene {
@@ -80,6 +81,38 @@ TEST(RunMetrics, RunningMaxRewardAndBudgetSplit) {
   EXPECT_EQ(row.evals_area, (std::vector<long>{3, 1}));
   EXPECT_EQ(row.evals_exploration, 4);
   EXPECT_DOUBLE_EQ(row.coverage, 3.0 / 2500);
+}
+
+// Policies at the given BDs with the given rewards and areas (genome of 1 gene).
+PolicySet policies_at(const std::vector<double>& bds, const std::vector<double>& rewards,
+                      const std::vector<int>& areas) {
+  PolicySet set(1);
+  for (std::size_t i = 0; i < rewards.size(); ++i) {
+    const double gene = static_cast<double>(i);
+    set.genomes.append_row(&gene);
+  }
+  set.outcomes.bd = bds;
+  set.outcomes.reward = rewards;
+  set.outcomes.area = areas;
+  set.evaluation.assign(rewards.size(), 0);
+  return set;
+}
+
+TEST(QdScore, EachCellsBestRewardSummedOverTheArchives) {
+  const BdGrid grid(unit_problem(2));  // cells of 0.02 x 0.02
+  // Cell of (0.11, 0.11): 0.3 and 0.7; cell of (0.5, 0.5): 0.25 (area 1);
+  // (0.9, 0.9): unrewarded (area -1) whatever its reward; (0.3, 0.3): reward 0.
+  const PolicySet first = policies_at({0.11, 0.11, 0.115, 0.111, 0.5, 0.5, 0.9, 0.9, 0.3, 0.3},
+                                      {0.3, 0.7, 0.25, 0.8, 0.0}, {0, 0, 1, -1, 0});
+  // The same cell's 0.7 again (a policy in both archives counts once) and a
+  // 0.5 in a cell of its own.
+  const PolicySet second = policies_at({0.112, 0.119, 0.71, 0.05}, {0.7, 0.5}, {0, 1});
+  EXPECT_DOUBLE_EQ(qd_score(grid, {{"a", &first}}), 0.7 + 0.25);
+  EXPECT_DOUBLE_EQ(qd_score(grid, {{"a", &first}, {"b", &second}}), 0.7 + 0.25 + 0.5);
+  EXPECT_EQ(qd_score(grid, {}), 0.0);
+  // A grid of one cell: only the best of all counts.
+  const BdGrid one_cell(unit_problem(2), 1);
+  EXPECT_DOUBLE_EQ(qd_score(one_cell, {{"a", &first}, {"b", &second}}), 0.7);
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ class OverTwoNodes : public serene::testing::TaskBinaryTest {
   }
 
   // Starts `command` over the two nodes, cuts the link once `ready` exists,
-  // and expects one error line from `program` within kCutEndsWithin seconds
+  // and expects the launch to end within kCutEndsWithin seconds with one
+  // error line from `program` (or, if the launcher ended first, its own)
   // and, then, no process left on node B before the folder is used again.
   void expect_cut_stops(const std::string& command, const fs::path& ready, const std::string& program,
                         const std::string& reason, bool node_b_ends_alone = true) const {
@@ -55,9 +56,16 @@ class OverTwoNodes : public serene::testing::TaskBinaryTest {
     EXPECT_NE(cut.exit_code, 0);
     EXPECT_LT(took.count(), kCutEndsWithin) << "the launch hung after the cut";
     const auto lines = error_lines(cut.err, program);
-    ASSERT_EQ(lines.size(), 1u) << cut.err;
-    EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
-    EXPECT_LE(lines[0].size(), 240u);
+    ASSERT_LE(lines.size(), 1u) << cut.err;
+    if (lines.empty()) {
+      // Open MPI's launcher can exit before it forwards the line rank 0
+      // writes as it is stopped (seen once in CI, under load; docs/cli.md,
+      // "Across nodes"): then its own message is the one that says why.
+      EXPECT_NE(cut.err.find("ORTE has lost communication with a remote daemon"), std::string::npos) << cut.err;
+    } else {
+      EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
+      EXPECT_LE(lines[0].size(), 240u);
+    }
     if (node_b_ends_alone) {
       EXPECT_TRUE(nodes_->idle_within(30)) << "node B still runs 30 s after the launch ended";
     } else if (!nodes_->idle_within(30)) {

@@ -77,6 +77,40 @@ TEST_F(RedarmBaselines, ConfigHoldsTheirSettings) {
   EXPECT_EQ(summary["algorithm_summary"]["generations"], 6);  // (300 - 100) / 30, whole
 }
 
+TEST_F(RedarmBaselines, GridSettingsShapeTheArchiveAndTheirRecord) {
+  const auto regular = dir_ / "regular";
+  ASSERT_EQ(run("--algo me --cells 4 --budget 600 --seed 3 --out " + regular.string()).exit_code, 0);
+  auto config = nlohmann::json::parse(slurp(regular / "config.json"));
+  EXPECT_EQ(config["algorithm_settings"]["map_elites"],
+            nlohmann::json({{"cells", 4}, {"grid_cells_per_axis", 4}, {"initial", 100}, {"batch", 100}}));
+  auto summary = nlohmann::json::parse(slurp(regular / "summary.json"));
+  EXPECT_LE(summary["algorithm_summary"]["elites"].get<double>(), 16);
+  EXPECT_GT(summary["algorithm_summary"]["elites"].get<double>(), 1);
+  for (const std::string algo : {"me", "cmame"}) {
+    const auto out = dir_ / ("cvt_" + algo);
+    ASSERT_EQ(run("--algo " + algo + " --grid cvt --centroids 30 --budget 600 --seed 3 --out " + out.string()).exit_code,
+              0);
+    config = nlohmann::json::parse(slurp(out / "config.json"));
+    EXPECT_EQ(config["algorithm_settings"]["map_elites"]["grid"], "cvt") << algo;
+    EXPECT_EQ(config["algorithm_settings"]["map_elites"]["centroids"], 30) << algo;
+    EXPECT_FALSE(config["algorithm_settings"]["map_elites"].contains("grid_cells_per_axis")) << algo;
+    summary = nlohmann::json::parse(slurp(out / "summary.json"));
+    EXPECT_LE(summary["algorithm_summary"]["elites"].get<double>(), 30) << algo;
+    EXPECT_GT(summary["algorithm_summary"]["elites"].get<double>(), 1) << algo;
+  }
+}
+
+TEST_F(RedarmBaselines, GridSettingsThatCannotHoldAreOneLineErrors) {
+  const std::string out = " --out " + (dir_ / "run").string();
+  expect_error("--algo me --cells 5000 --budget 10" + out, "--cells 5000");
+  expect_error("--algo cmame --grid cvt --cells 10 --budget 10" + out, "--cells");
+  expect_error("--algo me --centroids 10 --budget 10" + out, "--centroids");
+  expect_error("--algo me --grid hexagons --budget 10" + out, "--grid");
+  expect_error("--algo me --grid cvt --centroids 0 --budget 10" + out, "--centroids");
+  expect_error("--algo me --grid cvt --centroids 20001 --budget 10" + out, "--centroids");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
+}
+
 TEST_F(RedarmBaselines, OneAndTwoThreadsGiveTheSameFiles) {
   for (const std::string algo : {"nsga2", "me", "cmame"}) {
     const auto one = dir_ / (algo + "1"), two = dir_ / (algo + "2");

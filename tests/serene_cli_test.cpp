@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -34,6 +36,25 @@ void raise_to_archive_rewards(const fs::path& archive, std::vector<double>& best
     const double value = std::stod(rows[r].fields.at(reward));
     const int area = std::stoi(rows[r].fields.at(reward + 1));
     if (area >= 0 && value > 0) best.at(area) = std::max(best[area], value);
+  }
+}
+
+// Raises each cell's best in `best` (cell -> reward, on a 50 x 50 grid over
+// the BD bounds) to the rewarded policies of an archive file.
+void raise_to_cell_rewards(const fs::path& archive, const nlohmann::json& problem, std::map<long, double>& best) {
+  const std::vector<CsvRow> rows = read_csv(archive.string());
+  const std::vector<std::string>& header = rows.at(0).fields;
+  const std::size_t bd_x = std::find(header.begin(), header.end(), "bd_x") - header.begin();
+  const auto lower = problem["bd_lower"].get<std::vector<double>>(), upper = problem["bd_upper"].get<std::vector<double>>();
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const double value = std::stod(rows[r].fields.at(bd_x + 2));
+    if (std::stoi(rows[r].fields.at(bd_x + 3)) < 0 || value <= 0) continue;
+    long cell = 0;
+    for (int d = 0; d < 2; ++d) {
+      const double bd = std::stod(rows[r].fields.at(bd_x + d));
+      cell = cell * 50 + std::clamp(static_cast<long>(std::floor((bd - lower[d]) / (upper[d] - lower[d]) * 50)), 0L, 49L);
+    }
+    best[cell] = std::max(best[cell], value);
   }
 }
 
@@ -72,7 +93,7 @@ TEST_F(SereneBinary, RunWritesTheRewardArchiveTheEmitterLogAndThePhases) {
   EXPECT_EQ(first_line(read_text(out / "metrics.csv")),
             "evaluations,coverage,coverage_exploration,uniformity,max_reward_area_0,max_reward_area_1,"
             "max_reward_area_2,max_reward_archive_area_0,max_reward_archive_area_1,max_reward_archive_area_2,"
-            "evals_exploration,evals_area_0,evals_area_1,evals_area_2,"
+            "qd_score,evals_exploration,evals_area_0,evals_area_1,evals_area_2,"
             "evals_phase_exploration,evals_phase_bootstrap,evals_phase_emitter");
 
   const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
@@ -86,6 +107,15 @@ TEST_F(SereneBinary, RunWritesTheRewardArchiveTheEmitterLogAndThePhases) {
   raise_to_archive_rewards(out / "reward_archive.csv", archive_best);
   EXPECT_EQ(summary["max_reward_archive_per_area"].get<std::vector<double>>(), archive_best);
   EXPECT_GT(*std::max_element(archive_best.begin(), archive_best.end()), 0.0);
+  // The QD score: each cell's best reward over both archives, summed in cell order.
+  const auto config_problem = nlohmann::json::parse(read_text(out / "config.json"))["problem"];
+  std::map<long, double> cell_best;
+  raise_to_cell_rewards(out / "novelty_archive.csv", config_problem, cell_best);
+  raise_to_cell_rewards(out / "reward_archive.csv", config_problem, cell_best);
+  double score = 0;
+  for (const auto& [cell, reward] : cell_best) score += reward;
+  EXPECT_GT(cell_best.size(), 1u);
+  EXPECT_EQ(summary["qd_score"].get<double>(), score);
   for (int a = 0; a < 3; ++a)
     EXPECT_LE(summary["max_reward_archive_per_area"][a].get<double>(), summary["max_reward_per_area"][a].get<double>());
   EXPECT_LE(summary["coverage_exploration"].get<double>(), summary["coverage"].get<double>());

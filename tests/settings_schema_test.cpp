@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
 #include "algorithms/serene_settings.hpp"
@@ -79,45 +80,55 @@ TEST(SettingsSchema, AnEntryOfTwoAlgorithmsIsTheSameSetting) {
     }
 }
 
+// Settings that hold only beside another's choice, each pass leaving one
+// group out: a CVT's centroids, or a regular grid's cells.
+const std::vector<std::set<std::string>> kLeftOutInTurn = {{"--cells"}, {"--grid", "--centroids"}};
+
 TEST(SettingsSchema, EveryEntryOffItsDefaultRoundTripsThroughConfigJson) {
-  for (const std::string& name : built_task_names()) {
-    const TaskBinding task = make_task_binding(name);
-    ProblemInfo problem;
-    problem.genome_size = 20;
-    for (const AlgorithmBinding& algorithm : algorithm_bindings()) {
-      SCOPED_TRACE(name + " " + algorithm.name);
-      std::vector<std::string> flags = {"--algo", algorithm.name};
-      std::vector<SettingInfo> read_here = infos_of(shared_settings_schema());
-      for (const SettingInfo& info : infos_of(algorithm.settings)) read_here.push_back(info);
-      for (const SettingInfo& info : infos_of(task.settings)) read_here.push_back(info);
-      for (const SettingInfo& info : every_entry(task))
-        if (!off_default(info).empty()) flags.insert(flags.end(), {info.words.flag, off_default(info)});
-      RunConfig config = default_run_config(task, RankWorld());
-      CLI::App app;
-      add_run_options(app, config, task);
-      std::vector<std::string> arguments(flags.rbegin(), flags.rend());
-      app.parse(arguments);
-      const nlohmann::json record = config_json(config, task, problem);
-      RunConfig default_config = default_run_config(task, RankWorld());
-      default_config.algorithm = algorithm.name;
-      const nlohmann::json defaults = config_json(default_config, task, problem);
-      for (const SettingInfo& info : read_here) {
-        if (off_default(info).empty()) continue;
-        const std::string part = std::find_if(task.settings.begin(), task.settings.end(), [&](const auto& setting) {
-                                   return setting.info.words.flag == info.words.flag;
-                                 }) != task.settings.end()
-                                     ? "task_settings"
-                                     : "algorithm_settings";
-        const nlohmann::json& section = section_of(record.at(part), info);
-        ASSERT_TRUE(section.contains(info.words.key)) << info.words.flag;
-        EXPECT_NE(section.at(info.words.key), section_of(defaults.at(part), info).value(info.words.key, nlohmann::json()))
-            << info.words.flag;
+  for (const std::set<std::string>& left_out : kLeftOutInTurn)
+    for (const std::string& name : built_task_names()) {
+      const TaskBinding task = make_task_binding(name);
+      ProblemInfo problem;
+      problem.genome_size = 20;
+      for (const AlgorithmBinding& algorithm : algorithm_bindings()) {
+        SCOPED_TRACE(name + " " + algorithm.name + " without " + *left_out.begin());
+        const auto off_default_here = [&left_out](const SettingInfo& info) {
+          return left_out.count(info.words.flag) ? std::string() : off_default(info);
+        };
+        std::vector<std::string> flags = {"--algo", algorithm.name};
+        std::vector<SettingInfo> read_here = infos_of(shared_settings_schema());
+        for (const SettingInfo& info : infos_of(algorithm.settings)) read_here.push_back(info);
+        for (const SettingInfo& info : infos_of(task.settings)) read_here.push_back(info);
+        for (const SettingInfo& info : every_entry(task))
+          if (!off_default_here(info).empty()) flags.insert(flags.end(), {info.words.flag, off_default_here(info)});
+        RunConfig config = default_run_config(task, RankWorld());
+        CLI::App app;
+        add_run_options(app, config, task);
+        std::vector<std::string> arguments(flags.rbegin(), flags.rend());
+        app.parse(arguments);
+        const nlohmann::json record = config_json(config, task, problem);
+        RunConfig default_config = default_run_config(task, RankWorld());
+        default_config.algorithm = algorithm.name;
+        const nlohmann::json defaults = config_json(default_config, task, problem);
+        for (const SettingInfo& info : read_here) {
+          if (off_default_here(info).empty()) continue;
+          const std::string part = std::find_if(task.settings.begin(), task.settings.end(),
+                                                [&](const auto& setting) {
+                                                  return setting.info.words.flag == info.words.flag;
+                                                }) != task.settings.end()
+                                       ? "task_settings"
+                                       : "algorithm_settings";
+          const nlohmann::json& section = section_of(record.at(part), info);
+          ASSERT_TRUE(section.contains(info.words.key)) << info.words.flag;
+          EXPECT_NE(section.at(info.words.key),
+                    section_of(defaults.at(part), info).value(info.words.key, nlohmann::json()))
+              << info.words.flag;
+        }
+        RunConfig read = default_run_config(task, RankWorld());
+        read_result_settings(record, task, read);
+        EXPECT_EQ(config_json(read, task, problem), record);
       }
-      RunConfig read = default_run_config(task, RankWorld());
-      read_result_settings(record, task, read);
-      EXPECT_EQ(config_json(read, task, problem), record);
     }
-  }
 }
 
 TEST(SettingsSchema, ASettingRecordedOnlyWhenSetReadsBackAsItsDefault) {

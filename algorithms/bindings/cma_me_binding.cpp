@@ -1,4 +1,3 @@
-#include <cstdio>
 #include <string>
 
 #include "algorithms/bindings/algorithm_binding.hpp"
@@ -21,17 +20,9 @@ const NamedValues<CmaMeRanking> kRankings = {{"fontaine", CmaMeRanking::fontaine
 void require_memory_for(const CmaMeSettings& cma_me, std::size_t genome_size) {
   const double n = static_cast<double>(genome_size), lambda = cma_me.population;
   const double bytes = 8.0 * cma_me.emitters * (2 * n * n + 2 * n * lambda + lambda);
-  const double machine = physical_memory_bytes();
-  if (machine == 0 || bytes <= machine) return;
-  const auto gigabytes = [](double amount) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g GB", amount / 1e9);
-    return std::string(text);
-  };
-  throw std::invalid_argument("--cmame-emitters " + std::to_string(cma_me.emitters) + " and --cmame-population " +
-                              std::to_string(cma_me.population) + " on " + std::to_string(genome_size) +
-                              " genes need " + gigabytes(bytes) + " of memory, more than this machine's " +
-                              gigabytes(machine));
+  require_physical_memory(bytes, "--cmame-emitters " + std::to_string(cma_me.emitters) + " and --cmame-population " +
+                                     std::to_string(cma_me.population) + " on " + std::to_string(genome_size) +
+                                     " genes");
 }
 
 }  // namespace
@@ -59,9 +50,8 @@ AlgorithmBinding cma_me_binding() {
                       ""},
                      in_plugin(&S::ranking), kRankings),
   };
-  binding.resolve = [](const PluginSettings&, const ProblemInfo& problem, nlohmann::json& algorithm_settings) {
-    record_grid_cells(problem, algorithm_settings);
-  };
+  for (Setting<PluginSettings>& setting : grid_settings()) binding.settings.push_back(std::move(setting));
+  binding.resolve = record_grid_cells;
   binding.make = [](const AlgorithmSettings& shared, const PluginSettings& own, std::size_t genome_size) {
     require_memory_for(own.value<CmaMeSettings>(), genome_size);
     return std::unique_ptr<Algorithm>(

@@ -1,7 +1,8 @@
 #pragma once
 // What CMA-ME, built on MAP-Elites' grid, shares with ME's binding: the
-// setting --me-initial (the random genomes that seed the grid) and the grid's
-// record in config.json's "map_elites".
+// settings --me-initial (the random genomes that seed the grid) and --grid,
+// --cells, --centroids (its cells), and the grid's record in config.json's
+// "map_elites".
 #include <nlohmann/json.hpp>
 
 #include "algorithms/bindings/setting.hpp"
@@ -11,8 +12,11 @@
 namespace serene {
 
 Setting<PluginSettings> map_elites_initial_setting();
+SettingsSchema<PluginSettings> grid_settings();
 
-// The grid's cells per axis, which follow from the BD's dimensions.
-void record_grid_cells(const ProblemInfo& problem, nlohmann::json& algorithm_settings);
+// Checks the grid's settings against `problem` (archive_grid.hpp) and records
+// a regular grid's cells per axis, which by default follow from the BD's
+// dimensions, or a CVT's centroids.
+void record_grid_cells(const PluginSettings& own, const ProblemInfo& problem, nlohmann::json& algorithm_settings);
 
 }  // namespace serene

@@ -146,6 +146,12 @@ class MeSettings(TypedDict, total=False):
     """ME and CMA-ME: random N(0, 1) genomes that seed the grid (>= 1; default 100)"""
     me_batch: int
     """ME: children per batch, each a --sigma mutation of a uniformly drawn elite (>= 1; default 100)"""
+    grid: Literal['regular', 'cvt']
+    """ME and CMA-ME: the archive's cells; regular: the same number along every axis (--cells), cvt: a centroidal Voronoi tessellation (--centroids), the same for every seed (default regular)"""
+    cells: int
+    """ME and CMA-ME, --grid regular: cells per axis; 0: from the BD's dimensions (50 in 2-D) (0..16777216; default 0)"""
+    centroids: int
+    """ME and CMA-ME, --grid cvt: cells (centroids) (1..20000; default 2500)"""
 
 
 class CmameSettings(TypedDict, total=False):
@@ -170,6 +176,12 @@ class CmameSettings(TypedDict, total=False):
     """CMA-ME: CMA-ES step size at each emitter (re)start (> 0; default 0.5; the paper's σ0)"""
     cmame_ranking: Literal['fontaine', 'released', 'entered-first']
     """CMA-ME: how an emitter ranks its samples and restarts; fontaine: by reward, on CMA-ES's stops (the paper's optimizing emitter), released: by reward, when none would be stored, entered-first: samples that entered the grid first (default fontaine)"""
+    grid: Literal['regular', 'cvt']
+    """ME and CMA-ME: the archive's cells; regular: the same number along every axis (--cells), cvt: a centroidal Voronoi tessellation (--centroids), the same for every seed (default regular)"""
+    cells: int
+    """ME and CMA-ME, --grid regular: cells per axis; 0: from the BD's dimensions (50 in 2-D) (0..16777216; default 0)"""
+    centroids: int
+    """ME and CMA-ME, --grid cvt: cells (centroids) (1..20000; default 2500)"""
 
 
 class RedarmSettings(TypedDict, total=False):

@@ -170,7 +170,7 @@ class Algorithm:
     def metrics(self) -> Dict[str, Any]:
         """The run's metrics now (docs/spec.md §5): evaluations, coverage,
         coverage_exploration, uniformity, max_reward and max_reward_archive (per
-        area), evals_exploration, evals_area (per area), evals_phase (by name)."""
+        area), qd_score, evals_exploration, evals_area (per area), evals_phase (by name)."""
         return self._run.metrics()
 
     def metrics_history(self, frames: Optional[bool] = None) -> Any:
@@ -218,7 +218,7 @@ class Nsga2(Algorithm):
 
 
 class MapElites(Algorithm):
-    """MAP-Elites."""
+    """MAP-Elites, on a regular grid (cells= per axis) or a CVT (grid="cvt", centroids=)."""
     name = "me"
 
     if TYPE_CHECKING:
@@ -227,7 +227,7 @@ class MapElites(Algorithm):
 
 
 class CmaMe(Algorithm):
-    """CMA-ME."""
+    """CMA-ME, on MAP-Elites' grid (grid=, cells=, centroids=)."""
     name = "cmame"
 
     if TYPE_CHECKING:

@@ -225,6 +225,7 @@ class PythonRun {
     metrics["uniformity"] = row.uniformity;
     metrics["max_reward"] = row.max_reward;
     metrics["max_reward_archive"] = row.max_reward_archive;
+    metrics["qd_score"] = row.qd_score;
     metrics["evals_exploration"] = row.evals_exploration;
     metrics["evals_area"] = row.evals_area;
     metrics["evals_phase"] = phases;

@@ -20,6 +20,8 @@ SMALL_RUNS = [
     ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "parallel_emitters": 4}),
     ("redarm", algorithms.Serene, {"pop_size": 20, "chunk_size": 300, "emitter_sigma_scale": "distance"}),
     ("curling", algorithms.MapElites, {"me_initial": 50}),
+    ("redarm", algorithms.MapElites, {"cells": 10}),
+    ("redarm", algorithms.CmaMe, {"grid": "cvt", "centroids": 60, "cmame_emitters": 2, "cmame_population": 12}),
 ]
 TASK_CLASSES = {"redarm": serene.tasks.RedundantArm, "hardmaze": serene.tasks.HardMaze, "curling": serene.tasks.Curling}
 
@@ -55,6 +57,7 @@ def test_ask_tell_run_has_the_clis_archives_bit_for_bit(tmp_path, task_name, alg
         assert np.array_equal(history[column], values), column
     assert search.metrics["coverage"] == cli.summary["coverage"]
     assert search.metrics["max_reward"] == cli.summary["max_reward_per_area"]
+    assert search.metrics["qd_score"] == cli.summary["qd_score"]
     for name, table in search.tables(frames=False).items():
         for column, values in cli.tables[name].items():
             assert np.array_equal(table[column], values), (name, column)
@@ -158,6 +161,35 @@ def test_a_problem_of_any_bd_dimension_runs_and_archives_its_bds(dims):
         # Each archived BD is what the task gives its genome.
         np.testing.assert_array_equal(archive.bd, evaluate(archive.genomes).bd)
         assert 0 < search.metrics["coverage"] <= 1
+
+
+def test_qd_score_sums_each_measured_cells_best_reward_whatever_the_archives_grid():
+    problem = serene.Problem(genome_size=4, bd_bounds=[(0.0, 1.0)] * 2, reward_areas=1)
+    evaluate = squashed_first_genes(2)
+    for grid in ({"cells": 8}, {"grid": "cvt", "centroids": 40}):
+        search = algorithms.MapElites(problem, seed=5, budget=2000, **grid)
+        search.run(evaluate, 2000)
+        archive = search.archives["elites"]
+        assert 1 < len(archive) <= (64 if "cells" in grid else 40)
+        best = {}  # on the measures' 50 x 50 grid, not the archive's own
+        for bd, reward, area in zip(archive.bd, archive.reward, archive.area):
+            if area >= 0 and reward > 0:
+                cell = tuple(np.clip(np.floor(bd * 50), 0, 49).astype(int))
+                best[cell] = max(best.get(cell, 0.0), reward)
+        assert search.metrics["qd_score"] > 0
+        assert search.metrics["qd_score"] == pytest.approx(sum(best.values()), rel=1e-12)
+        assert search.metrics_history(frames=False)["qd_score"][-1] == search.metrics["qd_score"]
+
+
+def test_grid_settings_are_checked_by_name():
+    with pytest.raises(ValueError, match="grid"):
+        algorithms.MapElites(POINT, grid="hexagons")
+    with pytest.raises(TypeError, match="cells must be a whole number"):
+        algorithms.MapElites(POINT, cells=4.5)
+    with pytest.raises(ValueError, match="--cells is for --grid regular"):
+        algorithms.CmaMe(POINT, grid="cvt", cells=4)
+    with pytest.raises(ValueError, match="--centroids is for --grid cvt"):
+        algorithms.MapElites(POINT, centroids=30)
 
 
 def test_bd_dimensions_outside_the_grid_or_a_tell_of_other_dimensions_are_refused():

@@ -31,7 +31,9 @@ class RecordingTask : public BatchEvaluator {
 
 // The evaluation that should hold each cell of a grid archive that keeps, per
 // cell, the best reward seen, the latest one on ties (docs/spec.md §4: reward >= incumbent).
-inline std::map<std::size_t, long> expected_elites(const RecordingTask& task, const BdGrid& grid) {
+// Grid: anything with cell_of(const double* bd), a BdGrid or an ArchiveGrid.
+template <class Grid>
+std::map<std::size_t, long> expected_elites(const RecordingTask& task, const Grid& grid) {
   std::map<std::size_t, long> expected;  // cell -> evaluation of its elite
   for (std::size_t e = 0; e < task.rewards.size(); ++e) {
     const std::size_t cell = grid.cell_of(&task.bds[2 * e]);
