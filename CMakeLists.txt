@@ -76,6 +76,24 @@ include(CheckCXXSourceRuns)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
                       SERENE_BUILD_MACHINE_HAS_X86_64_V3)
 
+# The compile options of a task's hot loops in a Release build: -O3, with
+# -march=x86-64-v3 when `arch_option` (SERENE_SOA_X86_64_V3, ...) is on, then
+# ARGN. The sanitizer build leaves them out and compiles these files at its
+# -O1 like the rest: the sanitizers check the same code, and the -O3 files
+# were a tenth of that build's time (docs/development.md, "CI time").
+function(serene_hot_loop_options out arch_option)
+  set(options -O3)
+  if(${arch_option})
+    list(APPEND options -march=x86-64-v3)
+  endif()
+  list(APPEND options ${ARGN})
+  if(SERENE_SANITIZE)
+    set(${out} "" PARENT_SCOPE)
+  else()
+    set(${out} "$<$<CONFIG:Release>:${options}>" PARENT_SCOPE)
+  endif()
+endfunction()
+
 # Libraries join the exported package as serene::<name without "serene_">
 # (serene_algorithms: serene::algorithms); executables go to bin/.
 # docs/install.md describes the installed tree.

@@ -8,7 +8,23 @@ endif()
 if(NOT MPI_CXX_FOUND)
   list(FILTER test_sources EXCLUDE REGEX "/mpi[^/]*_test\\.cpp$")
 endif()
+# The sanitizer build leaves out the files none of whose tests it runs (below):
+# the runs under mpirun, the plots and the claims tables.
+if(SERENE_SANITIZE)
+  list(FILTER test_sources EXCLUDE REGEX "/(mpi[^/]*|campaign_plot|paper_claims)_test\\.cpp$")
+endif()
 add_executable(serene_tests ${test_sources} support/golden_csv.cpp)
+# The sanitizers instrument the project's code (its libraries, binaries and
+# module), not the test files': these compile without them (they were 40 % of
+# the sanitizer build) and link the same runtimes, so every library function
+# a test calls is checked as before.
+# SERENE_SANITIZED_BINARIES tells them that the binaries they start are.
+# Eigen allocates by hand where AddressSanitizer is on (its Memory.h): the
+# test files must make the same choice as the libraries they share matrices with.
+if(SERENE_SANITIZE)
+  target_compile_options(serene_tests PRIVATE -fno-sanitize=all)
+  target_compile_definitions(serene_tests PRIVATE SERENE_SANITIZED_BINARIES EIGEN_MALLOC_ALREADY_ALIGNED=0)
+endif()
 target_include_directories(serene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The headers nearly every test includes, parsed once for the ~80 files
 # instead of in each (a third of a test file's compile time).
@@ -39,17 +55,17 @@ if(SERENE_SANITIZE)
   # every test but the slowest, whose code the others run too (the ant's long
   # replay; CMA-ES descending Rosenbrock in 100 dimensions, 32 s under the
   # sanitizers, where the sphere in 100 takes 5; NS against random search
-  # over whole runs, 17 s), the plots and the claims tables, which test
-  # Python scripts, and the runs under mpirun: Open MPI's plug-ins leak at
-  # exit from modules LeakSanitizer cannot name, so no suppression matches
-  # them (the normal suite runs all of these).
+  # over whole runs, 17 s). Nor are the files left out above built: the plots
+  # and the claims tables test Python scripts, and under mpirun Open MPI's
+  # plug-ins leak at exit from modules LeakSanitizer cannot name, so no
+  # suppression matches them (the normal suite runs all of these).
   # The cache holds only a filter of one's own, so that a build tree follows
   # this default when it changes.
   set(SERENE_SANITIZE_TESTS "" CACHE STRING "GoogleTest filter of the tests a sanitizer build runs (empty: the default)")
   set(sanitize_tests "${SERENE_SANITIZE_TESTS}")
   if(NOT sanitize_tests)
     set(sanitize_tests
-        "*:-AntmazeGoldenSlow.*:CmaEs.DescendsRosenbrockIn100Dimensions:NoveltySearch.ExploresTheArmBetterThanRandomSearch:CampaignPlot.*:PaperClaims.*:SpreadRun.*:CampaignOverRanks.*:OverTwoNodes.*")
+        "*:-AntmazeGoldenSlow.*:CmaEs.DescendsRosenbrockIn100Dimensions:NoveltySearch.ExploresTheArmBetterThanRandomSearch")
   endif()
   gtest_discover_tests(serene_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${sanitize_tests}"
                        PROPERTIES LABELS sanitize)

@@ -231,7 +231,7 @@ TEST_F(RedarmBinary, AFirstRowOfOutOfRangeNumbersIsAGenomeNotAHeader) {
 
 // A line and a cell are bounded: a line of commas, or a file without line
 // ends (/dev/zero), is refused once the bound is passed, without reading it
-// whole (the address space is limited to show it; the sanitizers need theirs).
+// whole (the address space is limited to show it; sanitized binaries need theirs).
 TEST_F(RedarmBinary, ALineOrACellPastItsBoundIsRefusedWithoutReadingItWhole) {
   const fs::path out = dir_ / "results.csv";
   const fs::path commas = write_file("commas.csv", std::string(1 << 20, ',') + "\n");
@@ -240,7 +240,7 @@ TEST_F(RedarmBinary, ALineOrACellPastItsBoundIsRefusedWithoutReadingItWhole) {
   long_cell.replace(0, 3, "0." + std::string(300, '1'));
   const fs::path cell = write_file("cell.csv", long_cell + "\n");
   expect_error("--eval " + cell.string() + " --out " + out.string(), "cell.csv:1: gene 0 is longer than");
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(SERENE_SANITIZED_BINARIES)
   const std::string limit;
 #else
   const std::string limit = "ulimit -v 400000; ";

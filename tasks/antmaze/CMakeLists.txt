@@ -35,18 +35,15 @@ target_link_libraries(serene_task_antmaze PUBLIC serene_engine mujoco::mujoco)
 # older processors.
 option(SERENE_ANT_X86_64_V3 "Build the ant's SoA physics for x86-64-v3 (same results, faster)"
        ${SERENE_BUILD_MACHINE_HAS_X86_64_V3})
-set(soa_ant_release_options -O3)
-if(SERENE_ANT_X86_64_V3)
-  list(APPEND soa_ant_release_options -march=x86-64-v3)
-endif()
+serene_hot_loop_options(soa_ant_options SERENE_ANT_X86_64_V3)
 set_source_files_properties(soa_ant_batch.cpp soa_ant_collide.cpp soa_ant_solver.cpp
-                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:${soa_ant_release_options}>")
+                            PROPERTIES COMPILE_OPTIONS "${soa_ant_options}")
 # The lanes (soa_ant_lanes.hpp) are short fixed loops that GCC unrolls before
 # its loop vectoriser sees them: only the SLP vectoriser, off elsewhere for a
 # float rounding it drops (top-level CMakeLists.txt), packs them. This file
 # has no float: the same numbers, checked byte for byte.
-set_source_files_properties(soa_ant_dynamics.cpp PROPERTIES COMPILE_OPTIONS
-                            "$<$<CONFIG:Release>:${soa_ant_release_options};-ftree-slp-vectorize>")
+serene_hot_loop_options(soa_ant_dynamics_options SERENE_ANT_X86_64_V3 -ftree-slp-vectorize)
+set_source_files_properties(soa_ant_dynamics.cpp PROPERTIES COMPILE_OPTIONS "${soa_ant_dynamics_options}")
 # The model ships with the project (default_model_path(): installed, share/serene);
 # --model points elsewhere.
 target_compile_definitions(serene_task_antmaze PRIVATE

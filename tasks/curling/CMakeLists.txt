@@ -34,9 +34,5 @@ serene_install(serene_task_curling serene_binding_curling serene_curling)
 # must run on older processors.
 option(SERENE_SOA_X86_64_V3 "Build Curling's SoA physics for x86-64-v3 (same results, faster)"
        ${SERENE_BUILD_MACHINE_HAS_X86_64_V3})
-set(soa_release_options -O3)
-if(SERENE_SOA_X86_64_V3)
-  list(APPEND soa_release_options -march=x86-64-v3)
-endif()
-set_source_files_properties(${soa_physics_sources} PROPERTIES
-                            COMPILE_OPTIONS "$<$<CONFIG:Release>:${soa_release_options}>")
+serene_hot_loop_options(soa_options SERENE_SOA_X86_64_V3)
+set_source_files_properties(${soa_physics_sources} PROPERTIES COMPILE_OPTIONS "${soa_options}")

@@ -22,6 +22,7 @@ target_link_libraries(serene_redarm PRIVATE serene_binding_redarm)
 option(SERENE_ARM_X86_64_V3 "Build the arm's step for x86-64-v3 (same results, faster)"
        ${SERENE_BUILD_MACHINE_HAS_X86_64_V3})
 if(SERENE_ARM_X86_64_V3)
-  set_source_files_properties(arm_kinematics.cpp arm_batch.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3;-march=x86-64-v3>")
+  serene_hot_loop_options(arm_options SERENE_ARM_X86_64_V3)
+  set_source_files_properties(arm_kinematics.cpp arm_batch.cpp PROPERTIES COMPILE_OPTIONS "${arm_options}")
 endif()
 serene_install(serene_task_redarm serene_binding_redarm serene_redarm)
