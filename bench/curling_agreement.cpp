@@ -20,6 +20,7 @@
 #include "algorithms/bindings/named_option.hpp"
 #include "algorithms/genome_ops.hpp"
 #include "engine/random.hpp"
+#include "experiment/version.hpp"
 #include "tasks/curling/curling_evaluator.hpp"
 #include "tasks/curling/outcome_statistics.hpp"
 
@@ -106,10 +107,14 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "Threads")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--golden", golden, "Golden file whose genomes come first")->capture_default_str();
   add_named_option(app, "--math", soa_math, kMathModes, "The SoA backend's exp and sincos (Box2D stays exact)");
+  app.set_version_flag("--version", version_line("curling_agreement"), "Print the version (and the build's git commit) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
     std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::CallForVersion& version) {
+    std::printf("%s\n", version.what());
     return 0;
   } catch (const CLI::ParseError& error) {  // one line and exit code 2, as the task binaries
     std::fprintf(stderr, "curling_agreement: error: %s\n", error.what());

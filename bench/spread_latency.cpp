@@ -12,6 +12,7 @@
 
 #include "bench/random_genomes.hpp"
 #include "experiment/rank_world.hpp"
+#include "experiment/version.hpp"
 #include "tasks/hardmaze/hardmaze_evaluator.hpp"
 #include "tasks/redarm/redarm_evaluator.hpp"
 #ifdef SERENE_BENCH_ANTMAZE
@@ -65,7 +66,15 @@ int run(int argc, char** argv) {
   app.add_option("--episode-steps", episode_steps, "Steps of an episode (0: the task's; 1: the protocol's own cost)")
       ->capture_default_str();
   app.add_option("--spread", spread, "1: spread every batch over the ranks, 0: rank 0 alone")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", version_line("serene_spread_latency"), "Print the version (and the build's git commit) and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForVersion& version) {
+    if (world.is_root()) std::printf("%s\n", version.what());
+    return 0;
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  }
 
   const std::unique_ptr<BatchEvaluator> local = make_evaluator(task, threads, episode_steps);
   if (!world.is_root()) {

@@ -27,6 +27,16 @@ add_dependencies(serene_tests serene_redarm serene_hardmaze serene_curling seren
 if(MPI_CXX_FOUND)
   target_compile_definitions(serene_tests PRIVATE SERENE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# The benchmarks' --version (version_cli_test.cpp), where they are built (bench/CMakeLists.txt).
+if(SERENE_BUILD_BENCH)
+  target_compile_definitions(serene_tests PRIVATE SERENE_BENCH_BINARY="$<TARGET_FILE:serene_bench>"
+    SERENE_CURLING_AGREEMENT_BINARY="$<TARGET_FILE:curling_agreement>")
+  add_dependencies(serene_tests serene_bench curling_agreement)
+  if(MPI_CXX_FOUND)
+    target_compile_definitions(serene_tests PRIVATE SERENE_SPREAD_LATENCY_BINARY="$<TARGET_FILE:serene_spread_latency>")
+    add_dependencies(serene_tests serene_spread_latency)
+  endif()
+endif()
 if(mujoco_FOUND)
   target_link_libraries(serene_tests PRIVATE serene_task_antmaze)
   target_compile_definitions(serene_tests PRIVATE SERENE_ANTMAZE_BINARY="$<TARGET_FILE:serene_antmaze>")

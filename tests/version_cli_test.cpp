@@ -27,7 +27,18 @@ TEST_F(VersionCli, EveryBinaryPrintsTheSameVersionLine) {
       {SERENE_REDARM_BINARY, "serene_redarm"},
       {SERENE_HARDMAZE_BINARY, "serene_hardmaze"},
       {SERENE_CURLING_BINARY, "serene_curling"},
-      {SERENE_CAMPAIGN_BINARY, "serene_campaign"}};
+      {SERENE_CAMPAIGN_BINARY, "serene_campaign"},
+#ifdef SERENE_ANTMAZE_BINARY
+      {SERENE_ANTMAZE_BINARY, "serene_antmaze"},
+#endif
+#ifdef SERENE_BENCH_BINARY  // the benchmarks, where SERENE_BUILD_BENCH builds them (tests/CMakeLists.txt)
+      {SERENE_BENCH_BINARY, "serene_bench"},
+      {SERENE_CURLING_AGREEMENT_BINARY, "curling_agreement"},
+#endif
+#ifdef SERENE_SPREAD_LATENCY_BINARY
+      {SERENE_SPREAD_LATENCY_BINARY, "serene_spread_latency"},
+#endif
+  };
   for (const auto& [binary, program] : binaries) {
     SCOPED_TRACE(program);
     const Result result = run_command(binary + " --version");
