@@ -76,6 +76,7 @@ class Algorithm:
         self._run = _core.Run(self.name, problem.genome_size, list(problem.bd_bounds), problem.reward_areas, seed,
                               budget, metrics_every, settings)
         self._keywords = {key: json_value(value) for key, value in settings.items()}
+        self._record: Optional[Dict[str, Any]] = None  # the config.json of a run loaded, kept as it was
 
     def ask(self) -> Optional[np.ndarray]:
         """The next genomes to evaluate, float64[n, genome_size]; the same batch
@@ -120,14 +121,30 @@ class Algorithm:
         task binary's run folder (docs/cli.md): config.json, metrics.csv, the
         archives, the algorithm's tables, summary.json once done, and checkpoint.bin,
         from which ``serene.load(folder)`` continues it. A folder that is not empty is
-        refused (FileExistsError) unless ``overwrite``, which replaces its run."""
+        refused (FileExistsError) unless it holds this run (its config.json is the one
+        this run writes: the folder it was loaded from or saved to), whose files are
+        replaced one by one, checkpoint.bin last, or ``overwrite``, which replaces its run."""
         folder = os.fspath(folder)
-        if not overwrite and os.path.isdir(folder) and os.listdir(folder):
-            raise FileExistsError("%s is not empty (pass overwrite=True to replace its run)" % folder)
+        if not overwrite:
+            self._refuse_a_taken_folder(folder)
         self._run.save(folder, json.dumps(self._config()), overwrite)
 
+    def _refuse_a_taken_folder(self, folder: str) -> None:
+        if os.path.isdir(folder) and os.listdir(folder) and not self._holds_this_run(folder):
+            raise FileExistsError("%s is not empty (pass overwrite=True to replace its run)" % folder)
+
+    def _holds_this_run(self, folder: str) -> bool:
+        try:
+            with open(os.path.join(folder, "config.json")) as file:
+                return bool(json.load(file) == self._config())
+        except (OSError, ValueError):
+            return False
+
     def _config(self) -> Dict[str, Any]:
-        """config.json of the run: the core's record, the task, and the keywords it is rebuilt from."""
+        """config.json of the run: the core's record, the task, and the keywords it is rebuilt
+        from; a run loaded keeps the config.json it was loaded from, as a --resume does."""
+        if self._record is not None:
+            return dict(self._record)
         config = json.loads(self._run.record)
         config.update(self._task or {"task": "python"})
         config["keywords"] = self._keywords
@@ -268,11 +285,13 @@ def json_value(value: Any) -> Any:
 
 
 def rebuild(algorithm: Algorithm, config: Dict[str, Any]) -> None:
-    """Makes ``algorithm`` (an instance not yet set up) the run config.json records, not yet started."""
+    """Makes ``algorithm`` (an instance not yet set up) the run config.json records, not yet
+    started. The run keeps ``config`` as its config.json."""
     Algorithm.__init__(algorithm, recorded_problem(config), seed=config["seed"], budget=config["budget"],
                        metrics_every=config["metrics_every"], **config["keywords"])
     algorithm._task = None if config["task"] == "python" else {
         "task": config["task"], "task_settings": config.get("task_settings", {})}
+    algorithm._record = config
 
 
 __all__ = ["Algorithm", "Archive", "Serene", "NoveltySearch", "Nsga2", "MapElites", "CmaMe", "RandomSearch"]

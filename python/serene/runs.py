@@ -1,12 +1,13 @@
 """Runs you keep: ``serene.run`` makes a whole run with the task binaries' run folder, and
-``serene.load`` continues a saved one (``Algorithm.save``), bit for bit as if it had never
-stopped. A saved run is its config.json and checkpoint.bin, the journal of every outcome
-told: loading rebuilds the algorithm from config.json and replays the journal through it
-(docs/python.md, "Runs you keep")."""
+``serene.load`` continues a saved one (``Algorithm.save``, ``serene.run``'s checkpoints), bit
+for bit as if it had never stopped. A saved run is its config.json and checkpoint.bin, the
+journal of every outcome told: loading rebuilds the algorithm from config.json and replays the
+journal through it (docs/python.md, "Runs you keep")."""
 import json
 import os
 from typing import Any, Callable, Dict, Optional, Union
 
+from serene._arguments import INT64_MAX, whole_number
 from serene.algorithms import BY_NAME, Algorithm, Evaluator, rebuild
 
 
@@ -37,12 +38,33 @@ def load(folder: str) -> Algorithm:
 
 
 def run(task: Evaluator, algorithm: Algorithm, out: Optional[str] = None, *, overwrite: bool = False,
-        progress: Union[bool, float] = False,
+        checkpoint_every: Optional[int] = None, progress: Union[bool, float] = False,
         callback: Optional[Callable[[Dict[str, Any]], None]] = None) -> Algorithm:
     """Runs ``algorithm`` on ``task`` (one of serene.tasks, or any callable from genomes to
     Evaluations) to the end of its budget and, with ``out``, saves it there: the files of
-    a task binary's run folder. ``progress`` and ``callback`` as in ``Algorithm.run``."""
-    algorithm.run(task, progress=progress, callback=callback)
+    a task binary's run folder. A folder with files in it is refused before the run starts
+    (FileExistsError) unless ``overwrite``, or unless it holds this run (its config.json is
+    this run's: a run loaded from it, or saved there before). ``checkpoint_every=N`` also
+    saves the run there after the batch that reaches each multiple of N evaluations, so
+    that ``serene.load(out)`` continues a run that was stopped. ``progress`` and
+    ``callback`` as in ``Algorithm.run``."""
+    if checkpoint_every is not None:
+        if out is None:
+            raise ValueError("checkpoint_every needs out, the folder the checkpoints are saved to")
+        checkpoint_every = whole_number("checkpoint_every", checkpoint_every, 1, INT64_MAX)
+    if out is not None and not overwrite:
+        algorithm._refuse_a_taken_folder(os.fspath(out))  # before the run, not after it
+    passed = [algorithm.evaluations // checkpoint_every] if checkpoint_every else []
+
+    def checkpoint(metrics: Dict[str, Any]) -> None:
+        """Saves after the batch that reaches a multiple of checkpoint_every, then calls callback."""
+        if algorithm.evaluations // checkpoint_every > passed[0]:
+            algorithm.save(out, overwrite=overwrite)
+            passed[0] = algorithm.evaluations // checkpoint_every
+        if callback is not None:
+            callback(metrics)
+
+    algorithm.run(task, progress=progress, callback=checkpoint if checkpoint_every else callback)
     if out is not None:
         algorithm.save(out, overwrite=overwrite)
     return algorithm

@@ -1,6 +1,7 @@
 #include "python/src/kept_run.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "experiment/atomic_file.hpp"
@@ -22,15 +23,28 @@ Checkpoint checkpoint_of(const AskTellRun& run, const json& config) {
                     result_settings(config).dump(), 0.0, run.journal()};
 }
 
+// Whether `dir` holds an earlier state of this run: its config.json is `config`.
+bool holds_this_run(const std::filesystem::path& dir, const json& config) {
+  std::ifstream in(dir / "config.json");
+  return in && json::parse(in, nullptr, false) == config;
+}
+
 }  // namespace
 
 void save_run_folder(const AskTellRun& run, const std::string& folder, const json& config, bool overwrite) {
   const Algorithm& algorithm = run.algorithm();  // refused while the algorithm works
   const MetricsLog& log = run.metrics();
   const std::filesystem::path dir(folder);
-  prepare_output_dir(folder, overwrite);
+  // An earlier state of this run keeps its files until each is replaced, checkpoint.bin
+  // last, so that a save cut short leaves the earlier checkpoint (serene.run's checkpoints).
+  const bool this_run = holds_this_run(dir, config);
+  prepare_output_dir(folder, overwrite || this_run);
   const ExclusiveLock lock = lock_run_folder(folder);
-  if (std::filesystem::exists(dir / "config.json")) remove_earlier_run(folder);
+  if (this_run) {
+    if (!run.done()) std::filesystem::remove(dir / "summary.json");
+  } else if (std::filesystem::exists(dir / "config.json")) {
+    remove_earlier_run(folder);
+  }
   write_file_atomically((dir / "config.json").string(), config.dump(2) + "\n");
   write_file_atomically((dir / "metrics.csv").string(),
                         metrics_csv(log.rows(), run.problem().reward_areas, log.phase_names()));

@@ -14,8 +14,9 @@ namespace serene {
 // whole record), metrics.csv, the archives, the algorithm's tables,
 // summary.json once the run is done (without timing, which a Python run does
 // not measure), and checkpoint.bin last. Refuses a folder with files in it
-// unless `overwrite`, which replaces its run as --overwrite does. Throws
-// std::runtime_error.
+// unless it holds this run (its config.json is `config`), whose files are
+// replaced one by one, checkpoint.bin last, or `overwrite`, which replaces its
+// run as --overwrite does. Throws std::runtime_error.
 void save_run_folder(const AskTellRun& run, const std::string& folder, const nlohmann::json& config, bool overwrite);
 
 // checkpoint.bin's bytes of the run whose config.json is `config`.

@@ -161,3 +161,91 @@ def test_a_run_of_a_three_dimensional_bd_is_saved_and_loaded(tmp_path):
     cut = algorithms.MapElites(problem, seed=2, budget=1000, me_initial=100).run(cube, budget=500)
     cut.save(tmp_path / "run")
     same_run(serene.load(tmp_path / "run").run(cube), whole)
+
+
+class Stop(Exception):
+    pass
+
+
+def stop_after(evaluations, told=None):
+    """A callback that stops the run (as a kill would) once it has told that many
+    evaluations; it appends each batch's evaluation count to ``told``."""
+    def callback(metrics):
+        if told is not None:
+            told.append(metrics["evaluations"])
+        if metrics["evaluations"] >= evaluations:
+            raise Stop()
+    return callback
+
+
+def checkpoints_of(told, every):
+    """The evaluation counts after the batches that reach a multiple of ``every``."""
+    return [now for before, now in zip([0] + told, told) if now // every > before // every]
+
+
+@pytest.mark.parametrize("algorithm_class, settings", KEPT_RUNS)
+def test_a_run_stopped_after_a_checkpoint_loaded_and_finished_is_the_uninterrupted_run(
+        tmp_path, algorithm_class, settings):
+    whole, cut = tmp_path / "whole", tmp_path / "cut"
+    serene.run(point_robot, algorithm_class(POINT, seed=3, budget=2400, metrics_every=100, **settings), out=whole)
+    stopped, told = algorithm_class(POINT, seed=3, budget=2400, metrics_every=100, **settings), []
+    with pytest.raises(Stop):
+        serene.run(point_robot, stopped, out=cut, checkpoint_every=500, callback=stop_after(1200, told))
+    # Checkpoints after the batches that reached 500 and 1000: the folder is the one of 1000.
+    loaded = serene.load(cut)
+    assert [loaded.evaluations] == checkpoints_of(told, 500)[1:] and not loaded.done
+    assert loaded.evaluations <= stopped.evaluations == told[-1] < 1500
+    assert "summary.json" not in os.listdir(cut)
+    # Into its own folder without overwrite=True; checkpoints again on the way.
+    serene.run(point_robot, loaded, out=cut, checkpoint_every=700)
+    assert files_of(cut) == files_of(whole)
+    # The stopped run itself goes on too (it is between batches), into the same folder.
+    serene.run(point_robot, stopped, out=cut)
+    assert files_of(cut) == files_of(whole)
+
+
+def test_checkpoints_fall_after_the_batch_that_reaches_each_multiple(tmp_path):
+    folder, seen = tmp_path / "run", []
+
+    def watch(metrics):  # called after the batch's checkpoint, if it has one
+        seen.append((metrics["evaluations"], serene.load(folder).evaluations if folder.exists() else None))
+
+    serene.run(point_robot, algorithms.NoveltySearch(POINT, seed=1, budget=1000, pop_size=30), out=folder,
+               checkpoint_every=250, callback=watch)
+    told = [evaluations for evaluations, _ in seen]
+    checkpoints = checkpoints_of(told, 250)
+    # NS's batches: 30 genomes, then 60 a generation (pop_size x offspring_per_parent), the last cut to fit.
+    assert checkpoints == [270, 510, 750, 1000]
+    for evaluations, saved in seen:
+        assert saved == max((at for at in checkpoints if at <= evaluations), default=None), evaluations
+
+
+def test_serene_run_checks_its_folder_and_checkpoint_every_before_running(tmp_path):
+    evaluated = []
+
+    def counted(genomes):
+        evaluated.append(len(genomes))
+        return point_robot(genomes)
+
+    def fresh():
+        return algorithms.NoveltySearch(POINT, seed=1, budget=400)
+
+    for wrong, message in ((0, "checkpoint_every must be in 1..9223372036854775807 (got 0)"),
+                           (-5, "checkpoint_every must be in 1..9223372036854775807 (got -5)")):
+        with pytest.raises(ValueError, match=re.escape(message)):
+            serene.run(counted, fresh(), out=tmp_path / "a", checkpoint_every=wrong)
+    with pytest.raises(ValueError, match="^checkpoint_every needs out, the folder the checkpoints are saved to$"):
+        serene.run(counted, fresh(), checkpoint_every=100)
+    with pytest.raises(TypeError, match="checkpoint_every must be a whole number"):
+        serene.run(counted, fresh(), out=tmp_path / "a", checkpoint_every=2.5)
+    serene.run(counted, algorithms.NoveltySearch(POINT, seed=2, budget=400), out=tmp_path / "other")
+    evaluated.clear()
+    with pytest.raises(FileExistsError, match="other is not empty \\(pass overwrite=True to replace its run\\)"):
+        serene.run(counted, fresh(), out=tmp_path / "other")  # another seed: another run
+    assert evaluated == [] and not os.path.exists(tmp_path / "a")
+    serene.run(counted, fresh(), out=tmp_path / "other", overwrite=True, checkpoint_every=100)
+    assert json.loads((tmp_path / "other" / "config.json").read_text())["seed"] == 1
+    again = fresh().run(point_robot, budget=200)
+    again.save(tmp_path / "other")  # the folder holds this run (at its end): no overwrite needed
+    assert serene.load(tmp_path / "other").evaluations == again.evaluations < 400
+    assert "summary.json" not in os.listdir(tmp_path / "other")
