@@ -6,7 +6,8 @@
   with ``ask()`` / ``tell(evaluations)``; a run told what the task computes is the
   run its task binary makes with the same seed.
 - ``serene.run(task, algorithm, out=folder)``: a whole run, saved as a task binary's run
-  folder; ``algorithm.save(folder)`` and ``serene.load(folder)``: a run kept and continued.
+  folder; ``algorithm.save(folder)`` and ``serene.load(folder)``: a run kept and continued;
+  ``serene.load_task(folder)``: the task it ran on.
 - ``serene.results.load_run(folder)``: the tables of a run folder.
 - ``serene.plots``: archive heatmaps, coverage curves, budget splits (needs matplotlib).
 - ``serene.Problem``, ``serene.Evaluations``: what a task written in Python gives.
@@ -31,7 +32,7 @@ _OF_THE_CORE = {"__version__": "version", "commit": "commit"}
 
 
 # Functions of serene.runs, imported on first use as tasks and algorithms are.
-_OF_RUNS = ("run", "load")
+_OF_RUNS = ("run", "load", "load_task")
 
 
 def __getattr__(name: str) -> Any:
@@ -44,4 +45,4 @@ def __getattr__(name: str) -> Any:
     raise AttributeError("module 'serene' has no attribute %r" % name)
 
 
-__all__ = ["Problem", "Evaluations", "tasks", "algorithms", "results", "plots", "run", "load"]
+__all__ = ["Problem", "Evaluations", "tasks", "algorithms", "results", "plots", "run", "load", "load_task"]

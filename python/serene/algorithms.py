@@ -284,11 +284,25 @@ def json_value(value: Any) -> Any:
     return value
 
 
+def recorded_keywords(config: Dict[str, Any]) -> Dict[str, Any]:
+    """The keyword settings of a task binary's config.json: its "algorithm_settings" read back
+    through the settings' entries (each names its place there); one not recorded keeps its default."""
+    recorded = config["algorithm_settings"]
+    keywords = {}
+    for entry in REFERENCE["shared"] + REFERENCE["algorithms"][config["algorithm"]]:
+        part = recorded.get(entry["section"], {}) if entry["section"] else recorded
+        if entry["key"] in part:
+            keywords[entry["keyword"]] = part[entry["key"]]
+    return keywords
+
+
 def rebuild(algorithm: Algorithm, config: Dict[str, Any]) -> None:
     """Makes ``algorithm`` (an instance not yet set up) the run config.json records, not yet
-    started. The run keeps ``config`` as its config.json."""
+    started: from its "keywords" (saved from Python) or else its "algorithm_settings" (a task
+    binary's run). The run keeps ``config`` as its config.json."""
+    keywords = config["keywords"] if "keywords" in config else recorded_keywords(config)
     Algorithm.__init__(algorithm, recorded_problem(config), seed=config["seed"], budget=config["budget"],
-                       metrics_every=config["metrics_every"], **config["keywords"])
+                       metrics_every=config["metrics_every"], **keywords)
     algorithm._task = None if config["task"] == "python" else {
         "task": config["task"], "task_settings": config.get("task_settings", {})}
     algorithm._record = config

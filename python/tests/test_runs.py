@@ -4,6 +4,7 @@ import json
 import os
 import pickle
 import re
+import shutil
 
 import numpy as np
 import pytest
@@ -114,8 +115,9 @@ def test_save_refuses_a_folder_in_use_and_load_a_run_that_is_not_its_folders(tmp
     (tmp_path / "run" / "config.json").write_text(json.dumps(config))
     with pytest.raises(ValueError, match=re.escape("config.json disagrees with the checkpoint: seed (checkpoint: 1, config.json: 7)")):
         serene.load(tmp_path / "run")
-    run_binary("redarm", "--algo", "ns", "--budget", 200, "--checkpoint-every", 100, "--out", tmp_path / "cli", "--quiet")
-    with pytest.raises(ValueError, match="not saved from Python"):
+    run_binary("redarm", "--algo", "ns", "--budget", 200, "--out", tmp_path / "cli", "--quiet")
+    with pytest.raises(FileNotFoundError, match="cli holds no saved run \\(no checkpoint.bin; a task binary writes "
+                       "it only with --checkpoint-every\\)"):
         serene.load(tmp_path / "cli")
     with pytest.raises(FileNotFoundError, match="taken holds no saved run \\(no config.json\\)"):
         serene.load(tmp_path / "taken")
@@ -249,3 +251,127 @@ def test_serene_run_checks_its_folder_and_checkpoint_every_before_running(tmp_pa
     again.save(tmp_path / "other")  # the folder holds this run (at its end): no overwrite needed
     assert serene.load(tmp_path / "other").evaluations == again.evaluations < 400
     assert "summary.json" not in os.listdir(tmp_path / "other")
+
+
+def cli_settings():
+    return {"chunk_size": 300, "emitter_pop_size": 5, "pop_size": 20}
+
+
+def cli_run(folder, *flags):
+    run_binary("redarm", "--algo", "serene", "--budget", 1500, "--seed", 4, "--metrics-every", 100, "--threads", 1,
+               "--episode-steps", 60, "--out", folder, "--quiet", *flags_of(cli_settings()), *flags)
+
+
+def without_timing(summary_bytes):
+    summary = json.loads(summary_bytes)
+    for timing in ("wall_seconds", "evaluation_seconds", "evaluations_per_second"):
+        summary.pop(timing, None)
+    return summary
+
+
+def test_a_task_binarys_run_loads_and_continues_in_python_as_in_the_binary(tmp_path):
+    # The binary's run, checkpointed at the batch that reaches 1000 (and not at its end, 1500).
+    cli_run(tmp_path / "cli", "--checkpoint-every", 1000)
+    cli = files_of(tmp_path / "cli")
+    config = json.loads(cli["config.json"])
+    assert "keywords" not in config and config["checkpoint_every"] == 1000
+
+    # What a run killed after that checkpoint leaves: config.json and checkpoint.bin.
+    (tmp_path / "cut").mkdir()
+    for name in ("config.json", "checkpoint.bin"):
+        shutil.copy(tmp_path / "cli" / name, tmp_path / "cut" / name)
+    loaded = serene.load(tmp_path / "cut")
+    at = loaded.evaluations
+    assert type(loaded) is algorithms.Serene and 1000 <= at < 1500 and not loaded.done
+    arm = serene.load_task(tmp_path / "cut", threads=1)
+    assert type(arm) is serene.tasks.RedundantArm and arm.settings == config["task_settings"]
+    python = algorithms.Serene(arm, seed=4, budget=1500, metrics_every=100, **cli_settings())
+    assert loaded.settings == python.settings
+    assert len(arm.evaluate(loaded.ask()).reward) > 0  # the batch after the checkpoint, asked
+
+    # Finished in Python into the folder it was loaded from (no overwrite=True): the
+    # binary's files, its config.json kept, summary.json without the timing.
+    serene.run(arm, loaded, out=tmp_path / "cut")
+    finished = files_of(tmp_path / "cut")
+    assert sorted(finished) == sorted(cli)
+    for name in cli:
+        if name.endswith(".csv") or name == "config.json":
+            assert finished[name] == cli[name], name
+    assert json.loads(finished["summary.json"]) == without_timing(cli["summary.json"])
+
+    # A binary's finished folder loads at its last checkpoint; saved back, it is again unfinished.
+    again = serene.load(tmp_path / "cli")
+    assert again.evaluations == at
+    again.save(tmp_path / "cli")
+    assert "summary.json" not in os.listdir(tmp_path / "cli")
+
+    # Half continued in Python, checkpointed there, then finished by the binary's --resume.
+    shutil.rmtree(tmp_path / "cut")
+    (tmp_path / "cut").mkdir()
+    for name in ("config.json", "checkpoint.bin"):
+        shutil.copy(tmp_path / "cli" / name, tmp_path / "cut" / name)
+    told = []
+    with pytest.raises(Stop):
+        serene.run(arm, serene.load(tmp_path / "cut"), out=tmp_path / "cut", checkpoint_every=200,
+                   callback=stop_after(1300, told))
+    assert serene.load(tmp_path / "cut").evaluations == checkpoints_of([at] + told, 200)[-1] > at
+    run_binary("redarm", "--resume", tmp_path / "cut", "--threads", 1, "--quiet")
+    resumed = files_of(tmp_path / "cut")
+    for name in cli:
+        if name.endswith(".csv") or name == "config.json":
+            assert resumed[name] == cli[name], name
+    assert without_timing(resumed["summary.json"]) == without_timing(cli["summary.json"])
+
+
+def test_a_finished_binary_run_checkpointed_at_its_end_loads_as_its_files(tmp_path):
+    cli_run(tmp_path / "cli", "--checkpoint-every", 500)  # its last checkpoint is its end, 1500
+    loaded = serene.load(tmp_path / "cli")
+    assert loaded.done and loaded.evaluations == 1500
+    run = serene.results.load_run(str(tmp_path / "cli"), frames=False)
+    for name, archive in loaded.archives.items():
+        for column in ("reward", "area", "evaluation"):
+            assert np.array_equal(getattr(archive, column), run.archives[name][column]), (name, column)
+    assert loaded._run.metrics_csv() == (tmp_path / "cli" / "metrics.csv").read_text()
+    assert loaded._run.tables_csv()["emitters"] == (tmp_path / "cli" / "emitters.csv").read_text()
+    assert loaded.summary == json.loads((tmp_path / "cli" / "summary.json").read_text())["algorithm_summary"]
+    loaded.save(tmp_path / "python")
+    cli, python = files_of(tmp_path / "cli"), files_of(tmp_path / "python")
+    for name in cli:
+        if name.endswith(".csv") or name == "config.json":
+            assert python[name] == cli[name], name
+    # Pickled, a binary's run keeps its config.json too.
+    assert pickle.loads(pickle.dumps(loaded))._config() == json.loads(cli["config.json"])
+
+
+@pytest.mark.parametrize("algorithm, flags", [
+    ("ns", []), ("nsga2", []), ("rnd", []), ("me", ["--me-initial", 100, "--me-batch", 40]),
+    ("cmame", ["--cmame-emitters", 2, "--cmame-population", 12, "--cmame-ranking", "released", "--cmame-sigma0", 0.3]),
+    ("serene", ["--chunk-size", 300, "--stagnation-window", 50, "--emitter-sigma-scale", "distance",
+                "--parallel-emitters", 2, "--sigma", 0.07]),
+])
+def test_every_algorithms_binary_run_loads_with_its_settings(tmp_path, algorithm, flags):
+    run_binary("curling", "--algo", algorithm, "--budget", 600, "--seed", 2, "--threads", 1, "--checkpoint-every", 300,
+               "--out", tmp_path / "cli", "--quiet", *flags)
+    loaded = serene.load(tmp_path / "cli")
+    assert loaded.name == algorithm and loaded.evaluations >= 300
+    recorded = json.loads((tmp_path / "cli" / "config.json").read_text())
+    assert json.loads(loaded._run.record)["algorithm_settings"] == recorded["algorithm_settings"]
+    curling = serene.load_task(tmp_path / "cli", threads=1)
+    assert curling.settings == recorded["task_settings"]
+    loaded.run(curling).save(tmp_path / "python")
+    for name in os.listdir(tmp_path / "cli"):
+        if name.endswith(".csv"):
+            assert (tmp_path / "python" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+
+
+def test_load_task_refuses_what_is_not_the_runs_task(tmp_path):
+    serene.run(point_robot, algorithms.NoveltySearch(POINT, seed=1, budget=200), out=tmp_path / "own")
+    with pytest.raises(ValueError, match='own/config.json records no task of the project \\(task: "python"\\)'):
+        serene.load_task(tmp_path / "own")
+    cli_run(tmp_path / "cli", "--checkpoint-every", 1000)
+    config = json.loads((tmp_path / "cli" / "config.json").read_text())
+    config["task_settings"]["reward_areas"][0][2] = 0.5
+    (tmp_path / "cli" / "config.json").write_text(json.dumps(config))
+    with pytest.raises(ValueError, match="the task rebuilt from config.json differs from the run's: "
+                                         "task_settings/reward_areas$"):
+        serene.load_task(tmp_path / "cli")
