@@ -1,6 +1,6 @@
 // serene_bench's main: Google Benchmark's own (benchmark_main), after
 // --version, which prints the line every binary of the project prints
-// (experiment/version.hpp) and exits before Google Benchmark reads the flags.
+// (experiment/run/version.hpp) and exits before Google Benchmark reads the flags.
 #include <benchmark/benchmark.h>
 
 #include <cstring>
