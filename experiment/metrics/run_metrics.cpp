@@ -33,14 +33,26 @@ std::vector<long> cell_counts(const BdGrid& grid, const PolicySet& policies) {
   return counts;
 }
 
-std::vector<double> max_reward_per_area(const std::vector<NamedArchive>& archives, int reward_areas) {
-  std::vector<double> best(reward_areas, 0.0);
+namespace {
+
+// Calls visit(outcomes, i) for every policy of the archives rewarded in an
+// area (area >= 0 and reward > 0), archive by archive, in row order.
+template <class Visit>
+void for_each_rewarded(const std::vector<NamedArchive>& archives, Visit visit) {
   for (const NamedArchive& archive : archives) {
     const Evaluations& outcomes = archive.policies->outcomes;
     for (std::size_t i = 0; i < archive.policies->size(); ++i)
-      if (outcomes.area[i] >= 0 && outcomes.reward[i] > 0)
-        best[outcomes.area[i]] = std::max(best[outcomes.area[i]], outcomes.reward[i]);
+      if (outcomes.area[i] >= 0 && outcomes.reward[i] > 0) visit(outcomes, i);
   }
+}
+
+}  // namespace
+
+std::vector<double> max_reward_per_area(const std::vector<NamedArchive>& archives, int reward_areas) {
+  std::vector<double> best(reward_areas, 0.0);
+  for_each_rewarded(archives, [&best](const Evaluations& outcomes, std::size_t i) {
+    best[outcomes.area[i]] = std::max(best[outcomes.area[i]], outcomes.reward[i]);
+  });
   return best;
 }
 
@@ -48,12 +60,9 @@ double qd_score(const BdGrid& grid, const std::vector<NamedArchive>& archives) {
   // Only rewarded policies add to the score: they are few beside the archives,
   // and sorting them by cell costs less than a pass over every cell.
   std::vector<std::pair<std::size_t, double>> rewarded;  // (cell, reward)
-  for (const NamedArchive& archive : archives) {
-    const Evaluations& outcomes = archive.policies->outcomes;
-    for (std::size_t i = 0; i < archive.policies->size(); ++i)
-      if (outcomes.area[i] >= 0 && outcomes.reward[i] > 0)
-        rewarded.emplace_back(grid.cell_of(outcomes.bd_of(i)), outcomes.reward[i]);
-  }
+  for_each_rewarded(archives, [&](const Evaluations& outcomes, std::size_t i) {
+    rewarded.emplace_back(grid.cell_of(outcomes.bd_of(i)), outcomes.reward[i]);
+  });
   std::sort(rewarded.begin(), rewarded.end());
   double score = 0.0;  // each cell's best, the last of its run, summed in cell order
   for (std::size_t i = 0; i < rewarded.size(); ++i)
